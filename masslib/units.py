@@ -1,0 +1,110 @@
+"""Unit conversions: the one place where conversion constants live.
+
+Inside ``masslib`` every quantity is a plain float in the report's
+consistent system:
+
+=================  =====================
+quantity           internal unit
+=================  =====================
+length             inch (in)
+time               second (s)
+force              pound-force (lbf)
+mass               lbf·s²/in
+yaw inertia        lbf·s²·in
+angle              radian (rad)
+=================  =====================
+
+At the edges (function arguments, results shown to a trainee) we use what
+an investigator writes on a scene sketch: miles per hour, feet, degrees and
+vehicle *weight* in lbf.  Parameter names carry the unit where it could be
+ambiguous (``speed_mph``, ``length_ft``).
+
+The gravitational constant follows the report: the weight-to-mass factor
+of chapter V is 386.4 in/s², i.e. g = 32.2 ft/s².
+"""
+from __future__ import annotations
+
+import math
+
+#: Standard gravity as the report uses it, in/s² (chapter V, Table 5-5 note).
+G_IN_S2 = 386.4
+#: The same in ft/s² (eq 5-1 hand calculation).
+G_FT_S2 = G_IN_S2 / 12.0
+#: The exact standard gravity 9.80665 m/s² in ft/s², for comparison only.
+G_FT_S2_STANDARD = 9.80665 / 0.3048
+
+IN_PER_FT = 12.0
+FT_PER_MILE = 5280.0
+S_PER_HOUR = 3600.0
+#: 1 mph = 17.6 in/s exactly.
+IN_S_PER_MPH = FT_PER_MILE * IN_PER_FT / S_PER_HOUR
+#: 1 mph = 22/15 ft/s exactly (≈ 1.4667).
+FT_S_PER_MPH = FT_PER_MILE / S_PER_HOUR
+RAD_PER_DEG = math.pi / 180.0
+#: One ft·lbf is 12 in·lbf.
+IN_LBF_PER_FT_LBF = 12.0
+
+#: The skid-to-stop constant as printed in eq 6-2 (S = sqrt(30 d f)).
+SKID_CONSTANT_REPORT = 30.0
+#: The exact constant 2g/(22/15)² with g = 32.2 ft/s²: 29.94.
+SKID_CONSTANT_EXACT = 2.0 * G_FT_S2 / FT_S_PER_MPH**2
+
+
+def mph_to_in_s(speed_mph):
+    """Speed in mph → in/s."""
+    return speed_mph * IN_S_PER_MPH
+
+
+def in_s_to_mph(speed_in_s):
+    """Speed in in/s → mph."""
+    return speed_in_s / IN_S_PER_MPH
+
+
+def mph_to_ft_s(speed_mph):
+    """Speed in mph → ft/s."""
+    return speed_mph * FT_S_PER_MPH
+
+
+def ft_s_to_mph(speed_ft_s):
+    """Speed in ft/s → mph."""
+    return speed_ft_s / FT_S_PER_MPH
+
+
+def ft_to_in(length_ft):
+    """Length in ft → in."""
+    return length_ft * IN_PER_FT
+
+
+def in_to_ft(length_in):
+    """Length in in → ft."""
+    return length_in / IN_PER_FT
+
+
+def deg_to_rad(angle_deg):
+    """Angle in degrees → radians."""
+    return angle_deg * RAD_PER_DEG
+
+
+def rad_to_deg(angle_rad):
+    """Angle in radians → degrees."""
+    return angle_rad / RAD_PER_DEG
+
+
+def weight_to_mass(weight_lbf):
+    """Vehicle weight in lbf → mass in lbf·s²/in (÷ 386.4, chapter V)."""
+    return weight_lbf / G_IN_S2
+
+
+def mass_to_weight(mass_lbf_s2_in):
+    """Mass in lbf·s²/in → weight in lbf (× 386.4)."""
+    return mass_lbf_s2_in * G_IN_S2
+
+
+def in_lbf_to_ft_lbf(energy_in_lbf):
+    """Energy in in·lbf → ft·lbf."""
+    return energy_in_lbf / IN_LBF_PER_FT_LBF
+
+
+def wrap_deg(angle_deg):
+    """Wrap an angle in degrees to the interval [0, 360)."""
+    return angle_deg % 360.0

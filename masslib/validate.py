@@ -1,0 +1,95 @@
+"""Input checking shared by every module.
+
+Every public function that takes a number from a trainee checks it here, so
+that bad input fails loudly with a message naming the parameter, its unit
+and the range that would have been accepted, instead of producing a
+silently wrong reconstruction.
+"""
+from __future__ import annotations
+
+import math
+
+
+class InputError(ValueError):
+    """A parameter is missing, not finite, or outside its accepted range.
+
+    Subclass of :class:`ValueError`, so ``except ValueError`` catches it.
+    """
+
+
+def _fmt(x):
+    if isinstance(x, float) and math.isinf(x):
+        return "inf" if x > 0 else "-inf"
+    return f"{x:g}" if isinstance(x, float) else str(x)
+
+
+def _unit(unit):
+    return f" {unit}" if unit else ""
+
+
+def finite(name: str, value, unit: str = "") -> float:
+    """Return ``value`` as a float, or raise if it is not a finite number."""
+    try:
+        x = float(value)
+    except (TypeError, ValueError):
+        raise InputError(
+            f"{name} must be a number{(' in ' + unit) if unit else ''}, got {value!r}"
+        ) from None
+    if not math.isfinite(x):
+        raise InputError(
+            f"{name} = {value!r}{_unit(unit)} is not finite; give a finite number"
+            f"{(' in ' + unit) if unit else ''}"
+        )
+    return x
+
+
+def in_range(
+    name: str,
+    value,
+    unit: str,
+    lo: float = -math.inf,
+    hi: float = math.inf,
+    *,
+    lo_open: bool = False,
+    hi_open: bool = False,
+) -> float:
+    """Return ``value`` as a float if it lies in the range, else raise.
+
+    ``lo_open``/``hi_open`` make that end of the interval exclusive.
+    """
+    x = finite(name, value, unit)
+    bad_lo = x <= lo if lo_open else x < lo
+    bad_hi = x >= hi if hi_open else x > hi
+    if bad_lo or bad_hi:
+        left = "(" if lo_open else "["
+        right = ")" if hi_open else "]"
+        raise InputError(
+            f"{name} = {_fmt(x)}{_unit(unit)} is outside the accepted range "
+            f"{left}{_fmt(float(lo))}, {_fmt(float(hi))}{right}{_unit(unit)}"
+        )
+    return x
+
+
+def positive(name: str, value, unit: str, hi: float = math.inf) -> float:
+    """A strictly positive finite value (mass, inertia, track, …)."""
+    return in_range(name, value, unit, 0.0, hi, lo_open=True)
+
+
+def per_wheel(name: str, value, unit: str, lo=-math.inf, hi=math.inf, **kw) -> tuple:
+    """Expand a scalar to four wheels or check a 4-sequence; range-check each.
+
+    Wheel order is the report's: 1 right front, 2 left front, 3 right rear,
+    4 left rear.
+    """
+    if hasattr(value, "__len__") and not isinstance(value, (str, bytes)):
+        vals = list(value)
+        if len(vals) != 4:
+            raise InputError(
+                f"{name} needs one value per wheel (RF, LF, RR, LR): 4 values, got {len(vals)}"
+            )
+    else:
+        vals = [value] * 4
+    labels = ("RF", "LF", "RR", "LR")
+    return tuple(
+        in_range(f"{name}[{labels[i]}]", v, unit, lo, hi, **kw) for i, v in enumerate(vals)
+    )
