@@ -13,7 +13,9 @@ Sign conventions (used by every function here and by TRAJECT)
 * ``lateral_lbf`` (F_L) is positive toward the wheel's **left** (90°
   counter-clockwise from its heading).  With the slip angle of eq 3-14,
   α = θ + ψ − γ, this makes the linear law of eq 3-16, F_L = C·α, hold with
-  its printed sign, and F_L always opposes the lateral sliding velocity.
+  its printed sign for a wheel rolling forwards.  F_L always opposes the
+  lateral sliding velocity; for a wheel moving backwards that means the
+  opposite sign relation to α (the report's warning under eq 3-17).
   Eqs 3-5 and 3-6 of the report count F_L positive to the *right*; read
   their F_L as the negative of ours.
 * ``slip_angle_rad`` is eq 3-14, brought into [−π/2, π/2] by adding or
@@ -212,14 +214,15 @@ def tire_core(vx, vy, heading, load, mu_s, c_rad, te_pct):
         fc = 0.0
     remaining_sq = fmax * fmax - fc * fc
     remaining = math.sqrt(remaining_sq) if remaining_sq > 0.0 else 0.0
-    if remaining > 0.0 and speed > 0.0:
-        beta = c_rad * alpha / remaining  # eq 3-21
-        ab = abs(beta)
-        if ab < 3.0:
-            ratio = beta - beta * ab / 3.0 + beta * beta * beta / 27.0  # eq 3-22 corrected
+    if remaining > 0.0 and v_l != 0.0:
+        beta = c_rad * abs(alpha) / remaining  # eq 3-21, magnitude
+        if beta < 3.0:
+            ratio = beta - beta * beta / 3.0 + beta * beta * beta / 27.0  # eq 3-22 corrected
         else:
-            ratio = 1.0 if beta > 0.0 else -1.0  # eq 3-19
-        fl = remaining * ratio
+            ratio = 1.0  # eq 3-19: full slide
+        # The lateral force opposes the lateral velocity whatever the sign of
+        # α: a wheel moving backwards has the α-to-force sign reversed.
+        fl = -remaining * ratio if v_l > 0.0 else remaining * ratio
     else:
         fl = 0.0
     return fc, fl, alpha, fc * ch - fl * sh, fc * sh + fl * ch
