@@ -1,0 +1,370 @@
+"""The MASS O.S.: the host side of the workstation (chapter V).
+
+:class:`MassOS` receives Table 5-1 packets, either as the byte stream the
+tablet controller sends (:meth:`MassOS.receive_bytes`) or one framed packet
+at a time (:meth:`MassOS.receive_packet`); the named methods (``new``,
+``old``, ``save``, ``enter`` …) build the same packets, so a lesson can
+drive the workstation from Python and get exactly the behaviour of the
+tablet.
+
+Rules (report, chapter V, with course-defined details from
+shared/notes/devices.md §2.5):
+
+* nothing reaches the disk until **save**; the edit buffer is separate;
+* saving over an existing file and deleting need the **same command twice
+  in a row**; any other packet in between disarms; while armed the GDU
+  shows ``REPEAT TO CONFIRM``; delete also removes the outputs;
+* save under another number renumbers the edited file (save-as);
+* executing a module loads the *saved* file (the analysis module overlays
+  memory, as the report warns), so unsaved edits are lost;
+* a bad packet (unknown command byte, wrong length, value out of range,
+  wrong order) gets a long beep and a message and changes nothing.
+"""
+from __future__ import annotations
+
+import struct
+import tempfile
+from dataclasses import dataclass
+from typing import NamedTuple
+
+from masslib.devices import gdu as gdu_mod
+from masslib.devices.tablet_controller import (
+    BEEP_S, COMMANDS, Beep, TabletController, hexbytes, pack_values, unpack_values)
+from masslib.validate import InputError
+from masslib.workstation import execute
+from masslib.workstation.datafile import FIELDS, DataFile
+from masslib.workstation.library import FileLibrary, content_hash, index_line
+
+#: A gap longer than this inside a packet drops it (course-defined, s).
+MAX_GAP_S = 0.1
+
+#: Every message a rejected packet can produce starts with one of these.
+REJECT_PREFIXES = ("UNKNOWN COMMAND BYTE", "TRUNCATED PACKET", "BAD PACKET LENGTH",
+                   "OUT OF RANGE", "NO FILE OPEN", "FILE", "VEHICLE", "ZONE", "IMPACT POINT",
+                   "SELECT PRE/POST", "NOTHING TO", "MISSING", "EXECUTE FAILED", "NOT SAVED",
+                   "CRASH NEEDS", "IMAGE AREA")
+
+
+class Response(NamedTuple):
+    """The host's answer to one packet: ``ok`` and the message shown."""
+
+    ok: bool
+    message: str
+    packet: str
+
+
+@dataclass
+class _Listing:
+    entries: list
+    index: int = 0
+
+
+class MassOS:
+    """The MASS operating system with its file library and GDU.
+
+    Parameters
+    ----------
+    library_dir : path-like, optional
+        Where files 0–255 live; a new temporary directory when omitted.
+    beeps : list, optional
+        Shared list of :class:`~masslib.devices.tablet_controller.Beep`.
+    gdu : GDU, optional
+        The display; one is created with this O.S. as its source.
+    """
+
+    def __init__(self, library_dir=None, beeps: list | None = None, gdu=None):
+        if library_dir is None:
+            self._tmp = tempfile.TemporaryDirectory(prefix="mass-library-")
+            library_dir = self._tmp.name
+        self.library = FileLibrary(library_dir)
+        self.beeps = [] if beeps is None else beeps
+        self.gdu = gdu if gdu is not None else gdu_mod.GDU(source=self)
+        self.gdu.source = self
+        self.responses: list[Response] = []
+        self.current: DataFile | None = None
+        self.number: int | None = None
+        self.dirty = False
+        self.mode: str | None = None
+        self._armed: bytes | None = None
+        self._listing: _Listing | None = None
+        self._buf = bytearray()
+        self._buf_t: float | None = None
+        self.last_results: dict = {}
+
+    # ------------------------------------------------------------------ responses
+    def _ok(self, packet: bytes, message: str = "") -> Response:
+        if message:
+            self.gdu.message(message)
+        r = Response(True, message, hexbytes(packet))
+        self.responses.append(r)
+        return r
+
+    def _reject(self, packet: bytes, message: str) -> Response:
+        t = self.beeps[-1].t_s if self.beeps else 0.0
+        self.beeps.append(Beep("long", BEEP_S["long"], t))
+        self.gdu.message(message)
+        r = Response(False, message, hexbytes(packet))
+        self.responses.append(r)
+        return r
+
+    # ------------------------------------------------------------------ byte stream
+    def receive_bytes(self, data: bytes, times=None) -> list[Response]:
+        """Parse a byte stream into packets (partial packets wait for more bytes).
+
+        ``times`` (optional, one per byte, s) lets a gap of more than 0.1 s
+        inside a packet drop it.  An unknown byte is rejected and skipped.
+        """
+        out = []
+        for i, b in enumerate(bytes(data)):
+            t = None if times is None else float(times[i])
+            if self._buf and t is not None and self._buf_t is not None and t - self._buf_t > MAX_GAP_S:
+                out.append(self._reject(bytes(self._buf), "TRUNCATED PACKET (GAP) DROPPED"))
+                self._buf.clear()
+            self._buf_t = t
+            if not self._buf and b not in COMMANDS:
+                out.append(self._reject(bytes([b]), f"UNKNOWN COMMAND BYTE {b:02X}H"))
+                continue
+            self._buf.append(b)
+            if len(self._buf) == 1 + COMMANDS[self._buf[0]].payload_len:
+                packet = bytes(self._buf)
+                self._buf.clear()
+                out.append(self.receive_packet(packet))
+        return out
+
+    def flush(self) -> list[Response]:
+        """End of stream: a partial packet left over is rejected as truncated."""
+        if not self._buf:
+            return []
+        packet = bytes(self._buf)
+        self._buf.clear()
+        return [self._reject(packet, "TRUNCATED PACKET DROPPED")]
+
+    # ------------------------------------------------------------------ one packet
+    def receive_packet(self, packet: bytes) -> Response:
+        """Act on one complete packet (command byte + payload)."""
+        packet = bytes(packet)
+        if not packet:
+            return self._reject(packet, "TRUNCATED PACKET (EMPTY)")
+        code = packet[0]
+        if code not in COMMANDS:
+            return self._reject(packet, f"UNKNOWN COMMAND BYTE {code:02X}H")
+        spec = COMMANDS[code]
+        if len(packet) != 1 + spec.payload_len:
+            return self._reject(packet, f"BAD PACKET LENGTH {len(packet) - 1} FOR {code:02X}H "
+                                        f"(NEEDS {spec.payload_len})")
+        if self._listing is not None:
+            return self._listing_packet(packet)
+        armed, self._armed = self._armed, None
+        vehicle, zone, values = unpack_values(spec, packet[1:])
+        if "v" in spec.prefix and vehicle not in (1, 2):
+            return self._reject(packet, f"VEHICLE BYTE {vehicle} NOT 1 OR 2")
+        if "z" in spec.prefix and zone not in (1, 2):
+            return self._reject(packet, f"ZONE BYTE {zone} NOT 1 OR 2")
+        for v in values:
+            if not spec.lo <= v <= spec.hi:
+                return self._reject(packet, f"OUT OF RANGE: {spec.name.upper()} {v} "
+                                            f"({spec.lo}..{spec.hi})")
+        if code != 0x2D and self.current is not None:
+            self.current.end_polyline()
+        if code in (0x44, 0x43, 0x42, 0x41, 0x40):
+            return self._file_command(packet, values[0], armed == packet)
+        if code in (0x3E, 0x3D):
+            if self.current is None:
+                return self._reject(packet, "NO FILE OPEN (NEW 43H OR OLD 44H)")
+            self.mode = "pre" if code == 0x3E else "post"
+            return self._ok(packet, f"{self.mode.upper()}-CRASH DATA MODE")
+        if code in (0x3B, 0x39, 0x3A):
+            return self._execute(packet, {0x3B: "pre", 0x39: "post", 0x3A: "crash"}[code])
+        if code == 0x3F:
+            return self._ok(packet, "")
+        if self.current is None:
+            return self._reject(packet, "NO FILE OPEN (NEW 43H OR OLD 44H)")
+        if code == 0x2C:
+            return self._ok(packet, "BACKGROUND LINE ENDED")
+        if code == 0x2D:
+            if "image_area_in" not in self.current.scene:
+                return self._reject(packet, "IMAGE AREA (35H) NEEDED FIRST")
+            self.current.add_background_point(*values)
+            self.dirty = True
+            return self._ok(packet, f"BG {values[0]} {values[1]}")
+        problem = self.current.apply(code, vehicle, zone, values, self.mode)
+        if problem:
+            return self._reject(packet, problem)
+        self.dirty = True
+        who = (f"V{vehicle}" if vehicle else "") + (f"Z{zone}" if zone else "")
+        return self._ok(packet, f"{who} {FIELDS[code][1].upper()} {' '.join(map(str, values))}"
+                        .strip())
+
+    # ------------------------------------------------------------------ files
+    def _file_command(self, packet: bytes, n: int, confirmed: bool) -> Response:
+        code = packet[0]
+        lib = self.library
+        if code == 0x43:
+            self.current, self.number, self.dirty, self.mode = DataFile(), n, True, None
+            self.gdu.selected_file = n
+            return self._ok(packet, f"NEW FILE {n:03d}")
+        if code == 0x44:
+            raw = lib.read_bytes(n)
+            if raw is None:
+                return self._reject(packet, f"FILE {n:03d} NOT FOUND")
+            try:
+                self.current = DataFile.from_bytes(raw)
+            except ValueError:
+                return self._reject(packet, f"FILE {n:03d} IS NOT A DATA FILE")
+            self.number, self.dirty, self.mode = n, False, None
+            self.gdu.selected_file = n
+            return self._ok(packet, f"OLD FILE {n:03d}")
+        if code == 0x40:
+            entries = [index_line(st) for st in lib.index()] or ["(LIBRARY EMPTY)"]
+            self._listing = _Listing(entries)
+            return self._show_listing_page(packet)
+        if code == 0x42:
+            if not lib.exists(n):
+                return self._reject(packet, f"FILE {n:03d} NOT FOUND")
+            if not confirmed:
+                self._armed = packet
+                return self._ok(packet, "REPEAT TO CONFIRM")
+            removed = lib.delete(n)
+            return self._ok(packet, f"FILE {n:03d} DELETED ({' '.join(removed).upper()})")
+        # 0x41 save
+        if self.current is None:
+            return self._reject(packet, "NOTHING TO SAVE: NO FILE OPEN")
+        if lib.exists(n) and not confirmed:
+            self._armed = packet
+            return self._ok(packet, "REPEAT TO CONFIRM")
+        lib.write_json(n, "dat", self.current.content)
+        renamed = self.number is not None and n != self.number
+        self.number, self.dirty = n, False
+        self.gdu.selected_file = n
+        return self._ok(packet, f"FILE {n:03d} SAVED" + (" (RENUMBERED)" if renamed else ""))
+
+    def _show_listing_page(self, packet: bytes) -> Response:
+        lst = self._listing
+        page = lst.entries[lst.index:lst.index + 3]
+        lst.index += 3
+        for line in ["FILE LIBRARY", *page]:
+            self.gdu.message(line)
+        if lst.index >= len(lst.entries):
+            self._listing = None
+            return self._ok(packet, "END OF LIBRARY")
+        return self._ok(packet, "ANY COMMAND: MORE / TERM: END")
+
+    def _listing_packet(self, packet: bytes) -> Response:
+        if packet[0] == 0x3F:
+            self._listing = None
+            return self._ok(packet, "LIBRARY LISTING ENDED")
+        return self._show_listing_page(packet)
+
+    # ------------------------------------------------------------------ execute
+    def _execute(self, packet: bytes, what: str) -> Response:
+        if self.number is None:
+            return self._reject(packet, "NO FILE OPEN (NEW 43H OR OLD 44H)")
+        raw = self.library.read_bytes(self.number)
+        if raw is None:
+            return self._reject(packet, f"NOT SAVED: SAVE FILE {self.number:03d} FIRST")
+        lost = self.dirty
+        saved = DataFile.from_bytes(raw)
+        try:
+            if what == "crash":
+                out, res = execute.run_crash(saved.content)
+                out["lines"] = execute.crash_screen(out["values"], self.number)
+            else:
+                out, res = execute.run_traject(saved.content, what)
+        except (InputError, ValueError, ArithmeticError, KeyError, TypeError, IndexError) as exc:
+            msg = str(exc).upper()
+            if not msg.startswith(("MISSING", "CRASH NEEDS")):
+                msg = "EXECUTE FAILED: " + msg
+            return self._reject(packet, msg[:200])
+        out.update(file=self.number, data_hash=content_hash(raw))
+        self.library.write_json(self.number, what, out)
+        self.last_results[what] = res
+        # The module overlaid memory: the editor comes back with the saved file.
+        self.current, self.dirty = saved, False
+        msg = f"{'CRASH' if what == 'crash' else 'TRAJECT'} DONE FILE {self.number:03d}"
+        return self._ok(packet, msg + (" (UNSAVED EDITS LOST)" if lost else ""))
+
+    # ------------------------------------------------------------------ DisplaySource
+    def file_exists(self, number: int) -> bool:
+        return self.library.exists(number)
+
+    def load_output(self, number: int, kind: str) -> dict | None:
+        try:
+            return self.library.read_json(number, kind)
+        except ValueError:
+            return None
+
+    def library_entries(self) -> list[str]:
+        return [index_line(st) for st in self.library.index()]
+
+    def data_file_lines(self, number: int) -> list[str] | None:
+        raw = self.library.read_bytes(number)
+        return None if raw is None else DataFile.from_bytes(raw).lines()
+
+    # ------------------------------------------------------------------ Python API
+    def command(self, code: int, *values, vehicle: int = 1, zone: int = 1) -> Response:
+        """Send any Table 5-1 command with already-scaled integer values."""
+        spec = COMMANDS[code]
+        try:
+            packet = pack_values(spec, values, vehicle, zone)
+        except (struct.error, ValueError):
+            return self._reject(bytes([code]), f"OUT OF RANGE: {spec.name.upper()} {values}")
+        return self.receive_packet(packet)
+
+    def new(self, n: int) -> Response:
+        return self.command(0x43, n)
+
+    def old(self, n: int) -> Response:
+        return self.command(0x44, n)
+
+    def save(self, n: int | None = None) -> Response:
+        return self.command(0x41, self.number if n is None else n)
+
+    def delete(self, n: int) -> Response:
+        return self.command(0x42, n)
+
+    def display_library(self) -> Response:
+        return self.command(0x40, 0)
+
+    def pre_crash_mode(self) -> Response:
+        return self.command(0x3E)
+
+    def post_crash_mode(self) -> Response:
+        return self.command(0x3D)
+
+    def execute_pre_crash(self) -> Response:
+        return self.command(0x3B)
+
+    def execute_post_crash(self) -> Response:
+        return self.command(0x39)
+
+    def execute_crash(self) -> Response:
+        return self.command(0x3A)
+
+    def terminate(self) -> Response:
+        return self.command(0x3F)
+
+    def files(self) -> list[dict]:
+        """The library index (one status dict per file number in use)."""
+        return self.library.index()
+
+
+class Workstation:
+    """Tablet, controller, MASS O.S. and GDU wired together with one beep log.
+
+    ``ws.controller`` takes stylus picks, sends its packets to ``ws.os``,
+    whose messages and outputs appear on ``ws.gdu``.
+    """
+
+    def __init__(self, library_dir=None, tablet=None):
+        self.beeps: list = []
+        self.os = MassOS(library_dir, beeps=self.beeps)
+        self.gdu = self.os.gdu
+        self.controller = TabletController(sink=self.os.receive_packet, beeps=self.beeps,
+                                           tablet=tablet)
+
+    @property
+    def packets(self) -> list[bytes]:
+        return self.controller.packets
+
+    def beep_kinds(self) -> list[str]:
+        return [b.kind for b in self.beeps]
