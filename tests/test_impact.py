@@ -1,0 +1,114 @@
+"""CRASH: Table 5-10 from Table 5-9, conservation, restitution, singular cases."""
+import math
+
+import pytest
+
+from masslib import units
+from masslib.examples import REPORT, broadside
+from masslib.impact import SingularImpactError, recover_post_directions, solve_impact
+
+
+@pytest.fixture(scope="module")
+def case():
+    return broadside()
+
+
+@pytest.fixture(scope="module")
+def result(case):
+    return case.crash()
+
+
+def test_table_5_10_impact_speeds_and_directions(result):
+    assert result.impact_speed_mph[0] == pytest.approx(68.2, abs=0.05)  # Table 5-10
+    assert result.impact_speed_mph[1] == pytest.approx(4.78, abs=0.01)  # Table 5-10
+    assert result.heading_deg == (90.0, 182.0)
+
+
+def test_table_5_10_impulse_moment_arms_restitution(result):
+    assert result.impulse_lbf_s == pytest.approx(6721.4, rel=0.001)  # Table 5-10: 6721.4 lbf·s
+    assert result.restitution_report == pytest.approx(0.158, abs=0.0005)  # Table 5-10, report's definition
+    assert result.moment_arm_in[0] == pytest.approx(-1.23, abs=0.005)  # Table 5-10
+    # h2 = 2.34 in the table; the box inertia assumption gives 2.32 (errata: within about 1 %)
+    assert result.moment_arm_in[1] == pytest.approx(2.34, rel=0.012)
+
+
+def test_restitution_along_impulse_is_about_0_146(result):
+    # errata chapter V: the usual definition gives about 0.146 on the same case
+    assert result.restitution_normal == pytest.approx(0.146, abs=0.002)
+    # the report's number is (V2τ − V1τ)/(V1o − V2o) with scalar speeds
+    assert (40 - 30) / (68.2 - 4.78) == pytest.approx(0.158, abs=0.0005)
+
+
+def test_recovered_separation_directions_reproduce_published_impulse(case):
+    sols = recover_post_directions(mass=(9.96, 9.64), impact_speed_mph=(68.2, 4.78),
+                                   heading_deg=(90, 182), post_speed_mph=(30, 40))
+    assert len(sols) == 2
+    best = min(sols, key=lambda s: abs(s[2] - 6721.4))
+    assert best[2] == pytest.approx(6721.4, rel=0.001)
+    assert case.scene.post_direction_deg == pytest.approx(best[:2])
+
+
+def _momentum(m, speed_mph, dir_deg):
+    px = sum(mi * units.mph_to_in_s(v) * math.cos(math.radians(d)) for mi, v, d in zip(m, speed_mph, dir_deg))
+    py = sum(mi * units.mph_to_in_s(v) * math.sin(math.radians(d)) for mi, v, d in zip(m, speed_mph, dir_deg))
+    return px, py
+
+
+@pytest.mark.parametrize("post", [((30, 85.9), (40, 100.1)), ((12, 10), (25, 60)), ((50, 200), (5, 300))])
+def test_linear_momentum_conserved_to_1e_9(post):
+    m, inertia = (9.96, 7.5), (43000.0, 30000.0)
+    (s1, d1), (s2, d2) = post
+    r = solve_impact(mass=m, yaw_inertia=inertia, post_speed_mph=(s1, s2), post_direction_deg=(d1, d2),
+                     post_yaw_rate_deg_s=(-11, 25), heading_deg=(90, 182))
+    before = _momentum(m, r.impact_speed_mph, r.heading_deg)
+    after = _momentum(m, (s1, s2), (d1, d2))
+    scale = math.hypot(*after)
+    assert math.hypot(before[0] - after[0], before[1] - after[1]) <= 1e-9 * scale
+    # the impulse on vehicle 2 is its momentum change (eq 4-3)
+    fx, fy = r.impulse_components_lbf_s
+    assert math.hypot(fx, fy) == pytest.approx(r.impulse_lbf_s)
+
+
+def test_general_moment_arm_form_uses_pre_impact_yaw_rate(case):
+    # errata eq 4-13: h = I (Ωτ − Ωo)/|F|
+    a = case.crash()
+    b = case.crash(pre_yaw_rate_deg_s=(-11.0, 0.0))
+    assert b.moment_arm_in[0] == pytest.approx(0.0, abs=1e-12)
+    assert b.moment_arm_in[1] == pytest.approx(a.moment_arm_in[1])
+
+
+def test_crash_from_trajectories_matches_table_inputs(case):
+    runs = (case.simulate(0), case.simulate(1))
+    a, b = case.crash(runs), case.crash()
+    assert a.impact_speed_mph == pytest.approx(b.impact_speed_mph, rel=1e-9)
+
+
+def test_energy_loss_is_positive_for_the_broadside(result):
+    assert result.energy_loss_ft_lbf > 0
+
+
+def test_near_collinear_approach_is_refused_with_reason():
+    with pytest.raises(SingularImpactError, match=r"sin\(θ2o − θ1o\)") as e:
+        solve_impact(mass=(10, 10), yaw_inertia=(4e4, 4e4), post_speed_mph=(20, 30),
+                     post_direction_deg=(0, 0), post_yaw_rate_deg_s=(0, 0), heading_deg=(0, 180.5))
+    assert isinstance(e.value, ValueError)
+    assert "collinear" in str(e.value)
+
+
+@pytest.mark.parametrize("kw, word", [
+    (dict(mass=(0, 9.6)), "mass"), (dict(mass=(-1, 9.6)), "mass"),
+    (dict(yaw_inertia=(0, 3e4)), "yaw_inertia"), (dict(post_speed_mph=(30, float("nan"))), "post_speed_mph"),
+    (dict(heading_deg=(90, float("inf"))), "heading_deg"), (dict(mass=5.0), "mass"),
+])
+def test_bad_impact_input(kw, word):
+    args = dict(mass=(9.96, 9.64), yaw_inertia=(43000, 35800), post_speed_mph=(30, 40),
+                post_direction_deg=(85.9, 100.1), post_yaw_rate_deg_s=(-11, 25), heading_deg=(90, 182))
+    args.update(kw)
+    with pytest.raises(ValueError, match=word):
+        solve_impact(**args)
+
+
+def test_crash_screen_lines_show_table_5_10(result):
+    text = str(result)
+    assert "68.20" in text and "4.78" in text and "0.158" in text
+    assert REPORT["table_5_10"]["impulse_lbf_s"] == 6721.4

@@ -1,0 +1,36 @@
+"""The unit module and the input checks every module relies on."""
+import math
+
+import pytest
+from hypothesis import given
+from hypothesis import strategies as st
+
+from masslib import units, validate
+
+
+def test_constants():
+    assert units.IN_S_PER_MPH == pytest.approx(17.6)
+    assert units.FT_S_PER_MPH == pytest.approx(22 / 15)
+    assert units.G_IN_S2 == 386.4  # chapter V weight-to-mass factor
+    assert units.weight_to_mass(386.4) == pytest.approx(1.0)
+
+
+@given(st.floats(-1e6, 1e6))
+def test_round_trips(x):
+    assert units.in_s_to_mph(units.mph_to_in_s(x)) == pytest.approx(x, abs=1e-9)
+    assert units.rad_to_deg(units.deg_to_rad(x)) == pytest.approx(x, abs=1e-6)
+    assert units.in_to_ft(units.ft_to_in(x)) == pytest.approx(x)
+
+
+def test_messages_name_parameter_unit_and_range():
+    with pytest.raises(validate.InputError, match=r"mu = 3 .*accepted range \[0, 2\]"):
+        validate.in_range("mu", 3.0, "", 0, 2)
+    with pytest.raises(ValueError, match=r"dt_s = 0 s is outside the accepted range \(0, 0.1\] s"):
+        validate.in_range("dt_s", 0.0, "s", 0.0, 0.1, lo_open=True)
+    with pytest.raises(ValueError, match="not finite"):
+        validate.finite("x_ft", math.nan, "ft")
+    with pytest.raises(ValueError, match="must be a number"):
+        validate.finite("x_ft", "abc", "ft")
+    assert validate.per_wheel("mu", 0.5, "", 0, 2) == (0.5,) * 4
+    with pytest.raises(ValueError, match="4 values"):
+        validate.per_wheel("mu", (0.5, 0.4), "", 0, 2)
