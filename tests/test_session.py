@@ -139,3 +139,43 @@ def test_cli_json(tmp_path):
     assert "28 01 45 02" in out["packets"] and out["files"][0]["file"] == 1
     assert out["crash"]["impulse_lbf_s"] == pytest.approx(6721.4, rel=0.02)
     assert (tmp_path / "mass_001.crash.json").is_file()
+
+
+# ---------------------------------------------------------------- notebook front ends
+def test_tablet_panel_click_becomes_a_pick(tmp_path):
+    from matplotlib.backend_bases import MouseEvent
+    from masslib.interactive.workstation import TabletPanel
+    from masslib.workstation import Workstation
+    from masslib.workstation.drawing import broadside_drawing
+    from masslib.devices import tablet as tb
+
+    panel = TabletPanel(Workstation(tmp_path), broadside_drawing())
+    before = panel.image.value
+    canvas = panel.figure.canvas
+    for cell in (0x43, "4", "ENTER"):
+        x, y = panel.ax.transData.transform(tb.cell_centre_in(cell))
+        canvas.callbacks.process("button_press_event",
+                                 MouseEvent("button_press_event", canvas, x, y, button=1))
+    assert [p.hex(" ").upper() for p in panel.ws.packets] == ["43 04"]
+    assert "43 04" in panel.log.value and panel.image.value != before
+
+
+def test_gdu_player_play_and_buttons(session):
+    from masslib.interactive.workstation import GDUPlayer
+
+    g = session.workstation.gdu
+    g.special("PO")
+    player = GDUPlayer(g, zoom=1)
+    first = player.image.value
+    player.play.value = 100
+    assert g.frame == 100 and player.image.value != first
+    player.buttons["X4"].click()
+    assert g.mag == 4
+    player.buttons["^S freeze"].click()
+    player.play.value = 150
+    assert g.frame == 100 and "FROZEN" in player.status.value
+    player.buttons["^Q resume"].click()
+    player.buttons["^C end"].click()
+    player.special_text.value = "C"
+    player.special_button.click()
+    assert g.screen_text()[0].startswith("CRASH OUTPUT")
