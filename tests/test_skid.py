@@ -244,3 +244,28 @@ def test_fuzz_analysis_raises_only_documented_errors(good_image, data):
     except (RamImageError, InputError):
         return
     assert math.isfinite(a.distance_ft) and a.mu_t.size == 1000
+
+
+# --- lesson widgets -------------------------------------------------------------
+
+def test_recalibration_panel_reacts():
+    from masslib.interactive.skid import recalibration_panel
+    from masslib.examples.skidtest import skid_site_two
+    s = skid_site_two()
+    p = recalibration_panel(s)
+    before = p.png()
+    assert "outside" in p.readout.value  # field calibration misses the band
+    lo, hi = s.tests[0].analysis.one_g_range
+    p.set(one_g=lo)
+    assert p.png() != before and "inside" in p.readout.value
+    p.set(test=2, filtered=True, alpha=0.1)
+    assert "test 2" in p.figure.axes[0].get_title()
+
+
+def test_site_estimate_panel_reacts():
+    from masslib.interactive.skid import site_estimate_panel
+    p = site_estimate_panel()
+    before, text = p.png(), p.readout.value
+    p.set(skid_length_ft=240.0)
+    assert p.png() != before and "EXTRAPOLATED" in p.readout.value
+    assert "EXTRAPOLATED" not in text

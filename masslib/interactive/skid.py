@@ -1,0 +1,124 @@
+"""Widgets for lesson 09, "Skid testing in the field" (synthetic data).
+
+* :func:`recalibration_panel`: pick a test, move the one-g byte and the
+  eq 6-12 filter constant, watch μ(t) and the integrated speed, and see
+  when the integral lands inside the fifth-wheel band (Tables 6-2/6-3).
+* :func:`site_estimate_panel`: the Fig. 6-33 construction on a site curve:
+  set a skid length and an impact speed, read the speed at skid onset.
+
+Both return a :class:`masslib.interactive.panel.Panel` (``.controls``,
+``.figure``, ``.set(...)``, ``.png()``).
+"""
+from __future__ import annotations
+
+import ipywidgets as widgets
+import numpy as np
+from scipy import integrate
+
+from ..skid import TRUNCATION_MPH, first_order_filter
+from ..units import G_FT_S2, ft_s_to_mph
+from .panel import Panel
+
+
+def _default_session():
+    from ..examples.skidtest import skid_site_two
+    return skid_site_two()
+
+
+def recalibration_panel(session=None) -> Panel:
+    """One-g recalibration by hand.
+
+    Controls: ``test`` (1–3), ``one_g`` (byte), ``alpha`` (eq 6-12 constant),
+    ``filtered`` (integrate the filtered series instead of the raw one).
+    """
+    session = session or _default_session()
+    tests = session.tests
+    first = tests[0].analysis
+    controls = {
+        "test": widgets.Dropdown(options=[(f"Test {t.number}", t.number) for t in tests],
+                                 value=1, description="test"),
+        "one_g": widgets.IntSlider(value=first.initial_one_g, min=first.zero_g + 20, max=255,
+                                   description="one g (byte)"),
+        "alpha": widgets.FloatSlider(value=0.05, min=0.01, max=0.5, step=0.005,
+                                     readout_format=".3f", description="filter α"),
+        "filtered": widgets.Checkbox(value=False, description="integrate filtered data"),
+    }
+
+    def draw(fig, test, one_g, alpha, filtered):
+        a = tests[test - 1].analysis
+        rec = tests[test - 1].record
+        z = rec.zero_g
+        excess = rec.accel.astype(float) - z
+        series = first_order_filter(excess, alpha) if filtered else excess
+        t = a.t_s
+        end = min(t.size, a.stop_index + 101)
+        mu = series / (one_g - z)
+        v0 = G_FT_S2 * integrate.simpson(mu[:end], dx=0.005)
+        v = v0 - G_FT_S2 * integrate.cumulative_simpson(mu[:end], dx=0.005, initial=0.0)
+        ax1, ax2 = fig.subplots(2, 1, sharex=True)
+        ax1.plot(t, excess / (one_g - z), color="0.75", lw=0.7, label="unfiltered")
+        ax1.plot(t, first_order_filter(excess, alpha) / (one_g - z), color="C0", lw=1.4,
+                 label=f"filtered, α = {alpha:.3f}")
+        ax1.set_ylabel("μ = (DATA − Z)/(O − Z)")
+        ax1.set_ylim(-0.3, 1.3)
+        ax1.legend(loc="upper right", fontsize=8)
+        ax1.set_title(f"{session.site} test {test}: deceleration (synthetic data)", fontsize=10)
+        ax2.plot(t[:end], ft_s_to_mph(v), color="C1")
+        band = (a.recorded_speed_mph, a.recorded_speed_mph + TRUNCATION_MPH)
+        ax2.axhspan(*band, color="C2", alpha=0.3, label="fifth-wheel band")
+        ax2.set_xlabel("time from brake signal (s)")
+        ax2.set_ylabel("speed (mph)")
+        ax2.set_ylim(0, 50)
+        ax2.legend(loc="upper right", fontsize=8)
+        v0_mph = ft_s_to_mph(v0)
+        ok = band[0] <= v0_mph <= band[1]
+        verdict = ("<b style='color:green'>inside</b>" if ok else
+                   "<b style='color:red'>outside</b>")
+        return (f"one g = {one_g:02X}h: integral gives {v0_mph:.2f} mph at the brake signal; "
+                f"fifth wheel showed {a.recorded_speed_mph:g} mph, so the true speed is "
+                f"{band[0]:g}–{band[1]:g} mph: {verdict}. "
+                f"(Range found by masslib: {a.one_g_range.hex()}.)")
+
+    return Panel(controls, draw, figsize=(7.5, 5.0))
+
+
+def site_estimate_panel(session=None) -> Panel:
+    """The Fig. 6-33 estimate on a site curve.
+
+    Controls: ``skid_length_ft`` and ``impact_speed_mph``.
+    """
+    session = session or _default_session()
+    curve = session.curve
+    controls = {
+        "skid_length_ft": widgets.FloatSlider(value=65.0, min=5.0, max=250.0, step=0.5,
+                                              description="skid (ft)"),
+        "impact_speed_mph": widgets.FloatSlider(value=15.0, min=0.0, max=45.0, step=0.5,
+                                                description="impact (mph)"),
+    }
+
+    def draw(fig, skid_length_ft, impact_speed_mph):
+        est = session.estimate(skid_length_ft, impact_speed_mph)
+        ax = fig.subplots()
+        for t in session.tests:
+            v, d = t.analysis.speed_distance()
+            ax.plot(v, d, color="0.8", lw=0.8)
+        ax.plot(curve.speed_mph, curve.distance_ft, color="C0", lw=2, label="site curve")
+        top = max(est.speed_mph, curve.max_tested_mph) + 3
+        vx = np.linspace(curve.max_tested_mph, top, 20)
+        ax.plot(vx, curve.max_tested_ft + curve.slope_ft_per_mph * (vx - curve.max_tested_mph),
+                "C0--", lw=1, label="straight-line extension")
+        ax.plot([impact_speed_mph, impact_speed_mph, 0], [0, est.impact_distance_ft,
+                                                          est.impact_distance_ft], "C3:")
+        ax.plot([0, est.speed_mph, est.speed_mph], [est.total_distance_ft,
+                                                    est.total_distance_ft, 0], "C3-")
+        ax.annotate(f"{est.speed_mph:.1f} mph", (est.speed_mph, 0), textcoords="offset points",
+                    xytext=(4, 8), color="C3")
+        ax.set_xlabel("speed (mph)")
+        ax.set_ylabel("distance to rest (ft)")
+        ax.set_xlim(0, top)
+        ax.set_ylim(0, max(est.total_distance_ft, curve.max_tested_ft) * 1.1)
+        ax.set_title(f"Fig. 6-33 procedure on site {session.site} (synthetic)", fontsize=10)
+        ax.legend(loc="upper left", fontsize=8)
+        return est.text()
+
+    return Panel(controls, draw, figsize=(7.0, 4.5))
