@@ -1,0 +1,22 @@
+"""Graded exercises: self-checks, the student-notebook builder and the autograder.
+
+Trainee side (works with nothing but masslib installed)::
+
+    from masslib.grading import check
+    check("ex05a", slip_angle_deg)
+
+Instructor side::
+
+    python -m masslib.grading grade SUBMISSIONS_DIR --out gradebook.csv
+    python -m masslib.grading build            # regenerate exercises/ from solutions/
+    python -m masslib.grading bundle --out course-student.zip
+
+Modules: ``spec`` (parts, tolerances, hints, judging), ``keys`` (one key per
+exercise), ``checks`` (self-check), ``notebook`` (cell roles and hashes),
+``build`` (student notebooks), ``child`` / ``runner`` (isolated execution),
+``hidden`` (pytest plugin for hidden tests), ``grader`` (gradebook and
+feedback), ``bundle`` (student zip).
+"""
+from .checks import check, evaluate
+
+__all__ = ["check", "evaluate"]

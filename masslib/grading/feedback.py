@@ -1,0 +1,53 @@
+"""Feedback files: one plain-text file per student.
+
+For each exercise: the points, each hidden check's one-line description
+with pass/fail and, for a failure, the reason (the judge's hint, or what
+broke: a timeout, an edited graded cell, …).  Never the test code, its
+inputs or an expected value.  Deterministic text (no timestamps), so a
+re-run writes identical files.
+"""
+from __future__ import annotations
+
+import os
+import tempfile
+from pathlib import Path
+
+
+def atomic_write(path, text: str):
+    """Write text to path through a temporary file and os.replace."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=".tmp-", suffix=path.suffix)
+    with os.fdopen(fd, "w", encoding="utf-8", newline="\n") as fh:
+        fh.write(text)
+    os.replace(tmp, path)
+
+
+def student_text(book, student: str) -> str:
+    """The feedback text of one student for a :class:`~masslib.grading.grader.Gradebook`."""
+    total = sum(book.points.get((student, r.id), 0) for r in book.exercises)
+    most = sum(r.max_points for r in book.exercises)
+    lines = [f"MASS Workbook: feedback for {student}", f"Total: {total} / {most} points", ""]
+    for ref in book.exercises:
+        det = book.details[(student, ref.id)]
+        rec = det["record"]
+        got = book.points[(student, ref.id)]
+        lines.append(f"== {ref.slug}: {got} / {ref.max_points} points")
+        if rec is None:
+            lines.append("   not submitted")
+            lines.append("")
+            continue
+        lines.append(f"   graded file: {rec['file']}")
+        for note in det["notes"]:
+            lines.append(f"   note: {note}")
+        if rec.get("fatal"):
+            lines.append(f"   problem: {rec['fatal']}")
+        for err in rec.get("cell_errors", [])[:5]:
+            lines.append(f"   while running: {err}")
+        for desc, pts, most_pts, reason in det["tests"]:
+            mark = "PASS" if pts == most_pts and not reason else "FAIL"
+            lines.append(f"   [{mark}] {pts}/{most_pts}  {desc}")
+            if mark == "FAIL" and reason and reason != rec.get("fatal"):
+                lines.append(f"          {reason}")
+        lines.append("")
+    return "\n".join(lines).rstrip("\n") + "\n"

@@ -1,0 +1,164 @@
+"""Hidden tests: helpers for writing them and the pytest plugin that runs them.
+
+A hidden test file lives beside the instructor notebooks,
+``solutions/tests/test_exNN_name.py``::
+
+    from masslib.grading.hidden import points, expect_part
+
+    EXERCISE = "ex05"
+    PROBES = {"slip_angle": [(600.0, 30.0, 0.1)]}   # optional: calls of trainee functions
+
+    @points(2)
+    def test_slip_angle(submission):
+        '''slip angle of the given wheel'''
+        expect_part(submission, "ex05a")
+
+The grader runs every hidden test file in **one** pytest session, in a
+fresh process that imports masslib anew (so nothing a notebook did to the
+library can reach it).  Each test is parametrized over the submissions of
+its exercise: ``submission`` carries the answers the sandboxed child sent
+back as plain data, never the trainee's objects.  The first docstring line is
+what the trainee's feedback shows; a failure shows only the reason raised
+with :class:`CheckFailed` (the judge's hint), never the test's code, its
+inputs or the expected value.
+"""
+from __future__ import annotations
+
+import json
+import math
+import os
+
+import pytest
+
+from . import keys
+from .spec import _as_float, judge
+
+ANSWERS_ENV = "MASSLIB_GRADING_ANSWERS"
+RESULTS_ENV = "MASSLIB_GRADING_RESULTS"
+
+
+class CheckFailed(AssertionError):
+    """A hidden check failed; its message is shown to the trainee."""
+
+
+def points(n):
+    """Decorator: the test is worth ``n`` points."""
+    def mark(fn):
+        fn.points = n
+        return fn
+    return mark
+
+
+class Submission:
+    """One trainee's answers for one exercise, as sent by the sandbox."""
+
+    def __init__(self, rec: dict):
+        self.student = rec["student"]
+        self.exercise = rec["exercise"]
+        self.answers = rec.get("answers", {})
+        self.missing = rec.get("missing", {})
+        self.probes = rec.get("probes", {})
+        self.fatal = rec.get("fatal")
+
+    def __repr__(self):
+        return f"Submission({self.student!r}, {self.exercise!r})"
+
+    def answer(self, var: str):
+        """The plain value of notebook variable ``var``, or CheckFailed if missing."""
+        if var not in self.answers:
+            raise CheckFailed(self.missing.get(var, f"missing answer: `{var}` is not defined"))
+        return self.answers[var]
+
+    def probe(self, name: str) -> list:
+        """Results of the hidden calls of trainee function ``name``: [{"value"|"error": …}]."""
+        res = self.probes.get(name)
+        if res is None:
+            raise CheckFailed(f"missing function: `{name}` is not defined")
+        if "error" in res:
+            raise CheckFailed(res["error"])
+        return res["calls"]
+
+
+def expect_part(submission: Submission, part_id: str):
+    """Judge one part of the exercise key; raise CheckFailed with the hint if wrong."""
+    ex, part = keys.find_part(part_id)
+    verdict = judge(part, ex.data, submission.answer(part.var), plain=True)
+    if not verdict.ok:
+        raise CheckFailed(verdict.message)
+
+
+def expect_probe(submission: Submission, name: str, expected: list, *, rel_tol=0.0,
+                 abs_tol=0.0, what=""):
+    """Compare the hidden calls of ``name`` with expected numbers, without revealing them."""
+    calls = submission.probe(name)
+    bad = 0
+    for call, exp in zip(calls, expected):
+        if "error" in call:
+            raise CheckFailed(call["error"])
+        got = _as_float(call["value"])
+        if got is None or not math.isfinite(got) or abs(got - exp) > max(abs_tol, rel_tol * abs(exp)):
+            bad += 1
+    if bad or len(calls) != len(expected):
+        raise CheckFailed(f"`{name}()` gave a wrong {what or 'result'} for {bad} of "
+                          f"{len(expected)} hidden cases")
+
+
+# --------------------------------------------------------------------------
+# pytest plugin (loaded with ``-p masslib.grading.hidden`` by the grader)
+
+def _submissions(config):
+    if not hasattr(config, "_mass_subs"):
+        path = os.environ.get(ANSWERS_ENV)
+        recs = json.load(open(path, encoding="utf-8")) if path else []
+        config._mass_subs = [Submission(r) for r in recs]
+        config._mass_results = []
+    return config._mass_subs
+
+
+def pytest_generate_tests(metafunc):
+    if "submission" not in metafunc.fixturenames:
+        return
+    ex_id = getattr(metafunc.module, "EXERCISE", None)
+    subs = [s for s in _submissions(metafunc.config) if s.exercise == ex_id]
+    metafunc.parametrize("submission", subs, ids=[s.student for s in subs])
+
+
+def pytest_runtest_setup(item):
+    sub = getattr(item, "callspec", None) and item.callspec.params.get("submission")
+    if sub is not None and sub.fatal:
+        raise CheckFailed(sub.fatal)
+
+
+def _reason(excinfo) -> str:
+    exc = excinfo.value
+    if isinstance(exc, CheckFailed):
+        return str(exc)
+    if isinstance(exc, AssertionError):
+        return "a hidden check failed"
+    return f"your answer could not be checked ({type(exc).__name__})"
+
+
+@pytest.hookimpl(hookwrapper=True)
+def pytest_runtest_makereport(item, call):
+    outcome = yield
+    rep = outcome.get_result()
+    sub = getattr(item, "callspec", None) and item.callspec.params.get("submission")
+    if sub is None:
+        return
+    if rep.when == "call" or (rep.when == "setup" and not rep.passed):
+        doc = (item.function.__doc__ or item.originalname).strip().splitlines()[0]
+        item.config._mass_results.append({
+            "student": sub.student, "exercise": sub.exercise, "test": item.originalname,
+            "description": doc, "points": getattr(item.function, "points", 1),
+            "passed": bool(rep.passed),
+            "reason": "" if rep.passed else _reason(call.excinfo),
+        })
+
+
+def pytest_sessionfinish(session, exitstatus):
+    path = os.environ.get(RESULTS_ENV)
+    if path and hasattr(session.config, "_mass_results"):
+        res = sorted(session.config._mass_results,
+                     key=lambda r: (r["student"], r["exercise"], r["test"]))
+        with open(path, "w", encoding="utf-8") as fh:
+            json.dump(res, fh, sort_keys=True, indent=1)

@@ -1,0 +1,106 @@
+"""Run one notebook's code in an isolated child process (parent side).
+
+Isolation, per submission notebook:
+
+* a fresh ``python -I`` process (:mod:`.child`) in its own session and an
+  empty temporary working directory, deleted afterwards;
+* ``RLIMIT_AS`` (memory), ``RLIMIT_CPU``, ``RLIMIT_FSIZE`` and no core
+  dumps, set in the child before it starts Python;
+* a wall-clock timeout: the whole process group is killed when it expires;
+  inside, each cell also has its own timer (an infinite loop fails its cell,
+  the rest of the notebook still runs);
+* no network at the Python level (see :mod:`.child`).
+
+We run the cells directly in a plain Python process instead of a Jupyter
+kernel (nbclient): a kernel costs about a second to start and another
+process for ZMQ, while this child starts in ~0.5 s (mostly importing numba),
+and the cells are plain Python (magics are commented out).
+"""
+from __future__ import annotations
+
+import json
+import os
+import resource
+import signal
+import subprocess
+import sys
+import tempfile
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[2]
+_BOOT = ("import sys; sys.path.insert(0, {root!r}); "
+         "from masslib.grading.child import main; main()")
+
+
+@dataclass
+class RunResult:
+    """What came back from one child: its messages, and why it died if it did."""
+
+    messages: list = field(default_factory=list)
+    killed: str | None = None
+    wall_s: float = 0.0
+
+
+def _limits(mem_mb, cpu_s):
+    def apply():
+        resource.setrlimit(resource.RLIMIT_AS, (mem_mb * 2**20, mem_mb * 2**20))
+        resource.setrlimit(resource.RLIMIT_CPU, (cpu_s, cpu_s + 5))
+        resource.setrlimit(resource.RLIMIT_FSIZE, (64 * 2**20, 64 * 2**20))
+        resource.setrlimit(resource.RLIMIT_CORE, (0, 0))
+    return apply
+
+
+def run_job(job: dict, *, timeout_s: float, mem_mb: int) -> RunResult:
+    """Execute ``job`` (see :func:`masslib.grading.child.run`) in a sandboxed child."""
+    job = dict(job, mem_mb=mem_mb)
+    t0 = time.perf_counter()
+    with tempfile.TemporaryDirectory(prefix="mass-grade-") as work:
+        env = {"PATH": os.environ.get("PATH", "/usr/bin:/bin"), "HOME": work,
+               "MPLBACKEND": "Agg", "PYTHONHASHSEED": "0", "PYTHONDONTWRITEBYTECODE": "1",
+               "OMP_NUM_THREADS": "1", "OPENBLAS_NUM_THREADS": "1", "NUMBA_NUM_THREADS": "1",
+               "LANG": "C.UTF-8"}
+        for keep in ("NUMBA_CACHE_DIR", "SYSTEMROOT"):
+            if keep in os.environ:
+                env[keep] = os.environ[keep]
+        proc = subprocess.Popen(
+            [sys.executable, "-I", "-c", _BOOT.format(root=str(ROOT))],
+            stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=subprocess.DEVNULL,
+            cwd=work, env=env, start_new_session=True,
+            preexec_fn=_limits(mem_mb, int(timeout_s) + 1))
+        killed = None
+        try:
+            out, _ = proc.communicate(json.dumps(job).encode(), timeout=timeout_s)
+        except subprocess.TimeoutExpired:
+            _kill(proc)
+            out, _ = proc.communicate()
+            killed = f"killed: the notebook did not finish within the {timeout_s:g} s wall-clock limit"
+        finally:
+            _kill(proc)
+        if killed is None and proc.returncode != 0:
+            rc = proc.returncode
+            if rc in (-signal.SIGKILL, -signal.SIGXCPU):
+                killed = "killed: the notebook used more CPU time than allowed"
+            elif rc == -signal.SIGSEGV or rc == -signal.SIGABRT:
+                killed = "crashed: the notebook process aborted (out of memory?)"
+            else:
+                killed = f"crashed: the notebook process exited early (exit status {rc})"
+    messages = []
+    for line in out.decode("utf-8", "replace").splitlines():
+        try:
+            msg = json.loads(line)
+        except ValueError:
+            continue
+        if isinstance(msg, dict) and "type" in msg:
+            messages.append(msg)
+    if killed is None and not any(m["type"] == "done" for m in messages):
+        killed = "crashed: the notebook process stopped before finishing"
+    return RunResult(messages, killed, time.perf_counter() - t0)
+
+
+def _kill(proc):
+    try:
+        os.killpg(proc.pid, signal.SIGKILL)
+    except (ProcessLookupError, PermissionError):
+        pass

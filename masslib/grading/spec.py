@@ -1,0 +1,348 @@
+"""What an exercise expects: parts, tolerances, hints, and how to judge an answer.
+
+Each exercise key (``masslib/grading/keys/exNN_*.py``) builds one
+:class:`Exercise` from three things:
+
+* ``data``: the numbers given to the trainee (the same literals as the
+  notebook's locked "given" cell; a test keeps the two equal);
+* one :class:`Part` per requested answer, whose ``expected`` callable derives
+  the accepted value(s) from ``masslib`` at check time, so no answer is stored
+  anywhere;
+* :class:`Hint` objects that recognise the common wrong answers (a wrong
+  constant, radians for degrees, weight for mass, …) and say what went wrong
+  without giving the expected value.
+
+The same :func:`judge` is used by the trainee's self-check
+(:func:`masslib.grading.check`) and by the hidden tests of the grader.
+"""
+from __future__ import annotations
+
+import math
+import numbers
+from dataclasses import dataclass, field
+from typing import Any, Callable
+
+#: Kinds of answer a part can ask for.
+KINDS = ("number", "vector", "integer", "choice")
+
+
+@dataclass(frozen=True)
+class Accepted:
+    """One accepted value and, optionally, what convention it corresponds to."""
+
+    value: Any
+    note: str = ""
+
+
+@dataclass(frozen=True)
+class Hint:
+    """A recognised wrong answer.
+
+    Parameters
+    ----------
+    wrong : callable
+        ``wrong(data)`` returns the value a trainee gets by making this
+        mistake (derived from masslib, like the expected value).
+    message : str
+        What to tell the trainee; never contains the expected value.
+    """
+
+    wrong: Callable[[dict], Any]
+    message: str
+
+
+@dataclass(frozen=True)
+class Part:
+    """One graded answer of an exercise.
+
+    Parameters
+    ----------
+    id : str
+        Check id, e.g. ``"ex01a"``: ``check("ex01a", value)``.
+    var : str
+        Name of the notebook variable holding the answer (what the grader reads).
+    what : str
+        Short description with the unit, e.g. ``"skid-to-stop speed in mph"``.
+    unit : str
+        Unit of the answer ("" for pure numbers).
+    expected : callable
+        ``expected(data)`` → a value, an :class:`Accepted`, or a list of
+        :class:`Accepted` (several conventions accepted).
+    kind : str
+        "number", "vector" (``length`` numbers), "integer" or "choice"
+        (a string out of ``choices``, compared case-insensitively).
+    rel_tol, abs_tol : float
+        The answer passes if ``|x − e| ≤ max(abs_tol, rel_tol·|e|)``
+        (element-wise for vectors).
+    hints : tuple of Hint
+        Recognised mistakes, tried in order.
+    generic_hint : str
+        Said when the answer is wrong and no hint matches.
+    """
+
+    id: str
+    var: str
+    what: str
+    unit: str
+    expected: Callable[[dict], Any]
+    kind: str = "number"
+    length: int = 0
+    rel_tol: float = 0.0
+    abs_tol: float = 0.0
+    choices: tuple = ()
+    hints: tuple = ()
+    generic_hint: str = "Re-read the question and check each step and unit."
+
+    def __post_init__(self):
+        if self.kind not in KINDS:
+            raise ValueError(f"Part {self.id}: kind must be one of {KINDS}, got {self.kind!r}")
+
+    def tolerance_text(self) -> str:
+        """The tolerance as stated to the trainee."""
+        if self.kind in ("integer", "choice"):
+            return "exact"
+        unit = f" {self.unit}" if self.unit else ""
+        pieces = []
+        if self.rel_tol:
+            pieces.append(f"±{self.rel_tol * 100:g} %")
+        if self.abs_tol:
+            pieces.append(f"±{self.abs_tol:g}{unit}")
+        return " or ".join(pieces) + (", whichever is larger" if len(pieces) == 2 else "")
+
+    def accepted(self, data: dict) -> list:
+        """The accepted values as a list of :class:`Accepted`."""
+        exp = self.expected(data)
+        if isinstance(exp, Accepted):
+            return [exp]
+        if isinstance(exp, list) and exp and all(isinstance(e, Accepted) for e in exp):
+            return exp
+        return [Accepted(exp)]
+
+
+@dataclass(frozen=True)
+class Exercise:
+    """One graded exercise: its given data and its parts."""
+
+    id: str
+    name: str
+    title: str
+    data: dict
+    parts: tuple
+    lesson: str = ""
+    competency: str = ""
+    extra: dict = field(default_factory=dict)
+
+    @property
+    def slug(self) -> str:
+        """File stem of its notebooks, e.g. ``ex01_skid_speed``."""
+        return f"{self.id}_{self.name}"
+
+    def part(self, part_id: str) -> Part:
+        for p in self.parts:
+            if p.id == part_id:
+                return p
+        raise KeyError(part_id)
+
+
+@dataclass(frozen=True)
+class Verdict:
+    """The outcome of judging one answer.
+
+    ``status`` is "correct", "wrong", "type" (wrong type, shape or unit
+    form) or "missing".  ``message`` is safe to show to the trainee: it never
+    contains the expected value.
+    """
+
+    part_id: str
+    status: str
+    message: str
+
+    @property
+    def ok(self) -> bool:
+        return self.status == "correct"
+
+    def __bool__(self) -> bool:
+        return self.ok
+
+
+# --------------------------------------------------------------------------
+# Normalising answers (also used by the grader's child process, so that what
+# crosses the process boundary is plain JSON).
+
+def to_plain(value, _depth=0):
+    """Turn an answer into JSON-able data: float, list, str, bool, None or a type tag.
+
+    numpy scalars and arrays become floats and lists; anything else becomes
+    ``{"__type__": "<type name>"}`` so that the judge can say "wrong type"
+    without ever running the object's own code in the grader.
+    """
+    if _depth > 3:
+        return {"__type__": type(value).__name__}
+    if value is None or isinstance(value, (bool, str)):
+        return value if not isinstance(value, str) else value[:200]
+    if isinstance(value, numbers.Integral):
+        return {"__int__": int(value)} if abs(int(value)) < 2**53 else float(value)
+    if isinstance(value, numbers.Real):
+        return float(value)
+    if type(value).__module__ == "numpy" and hasattr(value, "tolist"):
+        try:
+            return to_plain(value.tolist(), _depth + 1)
+        except Exception:
+            return {"__type__": type(value).__name__}
+    if isinstance(value, (list, tuple)) and len(value) <= 64:
+        return [to_plain(v, _depth + 1) for v in value]
+    if isinstance(value, (set, frozenset)) and len(value) <= 64:
+        try:
+            return {"__set__": sorted(to_plain(v, _depth + 1) for v in value if isinstance(v, str))}
+        except Exception:
+            return {"__type__": type(value).__name__}
+    return {"__type__": type(value).__name__}
+
+
+def _type_name(plain) -> str:
+    if isinstance(plain, dict):
+        if "__int__" in plain:
+            return "int"
+        if "__set__" in plain:
+            return "set"
+        return plain.get("__type__", "object")
+    if isinstance(plain, list):
+        return f"list of {len(plain)}"
+    return type(plain).__name__
+
+
+def _as_float(plain):
+    """Float value of a plain number, or None if it is not a number."""
+    if isinstance(plain, bool):
+        return None
+    if isinstance(plain, float):
+        return plain
+    if isinstance(plain, dict) and "__int__" in plain:
+        return float(plain["__int__"])
+    return None
+
+
+def _close(x, e, part: Part) -> bool:
+    return abs(x - e) <= max(part.abs_tol, part.rel_tol * abs(e))
+
+
+def _distance(plain, target, part: Part) -> float:
+    """How far a (type-checked) answer is from an accepted value, for choosing a convention."""
+    if part.kind == "number":
+        return abs(_as_float(plain) - float(target))
+    if part.kind == "vector":
+        return max(abs(_as_float(v) - float(t)) for v, t in zip(plain, target))
+    return 0.0
+
+
+def _matches(plain, target, part: Part) -> bool:
+    """Is the (already type-checked) answer within tolerance of target?"""
+    if part.kind == "number":
+        return _close(_as_float(plain), float(target), part)
+    if part.kind == "vector":
+        vals = [_as_float(v) for v in plain]
+        tgt = [float(t) for t in target]
+        return len(vals) == len(tgt) and all(_close(x, e, part) for x, e in zip(vals, tgt))
+    if part.kind == "integer":
+        return int(_as_float(plain)) == int(target)
+    if part.kind == "choice":
+        return _choice_key(plain) == _choice_key(target)
+    raise AssertionError(part.kind)
+
+
+def _choice_key(v):
+    if isinstance(v, dict) and "__set__" in v:
+        return frozenset(s.strip().lower() for s in v["__set__"])
+    if isinstance(v, (set, frozenset, list, tuple)):
+        return frozenset(str(s).strip().lower() for s in v)
+    return str(v).strip().lower()
+
+
+def type_problem(plain, part: Part):
+    """A message if the answer has the wrong type or shape, else None."""
+    unit = f" in {part.unit}" if part.unit else ""
+    if part.kind == "number":
+        x = _as_float(plain)
+        if x is None:
+            if isinstance(plain, list) and len(plain) == 1 and _as_float(plain[0]) is not None:
+                return f"give a single number{unit}, not a list holding one number"
+            if isinstance(plain, str):
+                return (f"give a number{unit}, not the text {plain[:20]!r}: write the value "
+                        "without quotes or unit letters (units are implied by the question)")
+            return f"give a single number{unit}; got a {_type_name(plain)}"
+        if not math.isfinite(x):
+            return f"the answer is not a finite number ({x}); check for a division by zero"
+        return None
+    if part.kind == "vector":
+        if not isinstance(plain, list):
+            return f"give {part.length} numbers{unit} as a tuple or list; got a {_type_name(plain)}"
+        if len(plain) != part.length:
+            return f"give exactly {part.length} numbers{unit}; got {len(plain)}"
+        for v in plain:
+            x = _as_float(v)
+            if x is None:
+                return f"every element must be a number{unit}; got a {_type_name(v)}"
+            if not math.isfinite(x):
+                return "an element is not a finite number; check for a division by zero"
+        return None
+    if part.kind == "integer":
+        x = _as_float(plain)
+        if x is None or not math.isfinite(x) or x != int(x):
+            return f"give a whole number (an int); got a {_type_name(plain)}"
+        return None
+    if part.kind == "choice":
+        if isinstance(plain, str) or (isinstance(plain, dict) and "__set__" in plain) or (
+                isinstance(plain, list) and all(isinstance(s, str) for s in plain)):
+            key = _choice_key(plain)
+            allowed = {c.lower() for c in part.choices}
+            keys = key if isinstance(key, frozenset) else {key}
+            bad = sorted(k for k in keys if k not in allowed)
+            if allowed and bad:
+                return f"{bad[0]!r} is not one of the allowed choices: {', '.join(part.choices)}"
+            return None
+        return f"give your choice as text (one of: {', '.join(part.choices)}); got a {_type_name(plain)}"
+    raise AssertionError(part.kind)
+
+
+def judge(part: Part, data: dict, answer, *, plain: bool = False) -> Verdict:
+    """Judge one answer against the part's accepted values, tolerance and hints.
+
+    Parameters
+    ----------
+    part : Part
+    data : dict
+        The exercise's given data.
+    answer
+        The trainee's value; if ``plain`` is true it is already the output of
+        :func:`to_plain` (the grader passes answers across processes that way).
+
+    Returns
+    -------
+    Verdict
+        Never contains the expected value.
+    """
+    value = answer if plain else to_plain(answer)
+    problem = type_problem(value, part)
+    tol = part.tolerance_text()
+    if problem:
+        return Verdict(part.id, "type", f"{part.id}: wrong type or form: {problem}.")
+    accepted = part.accepted(data)
+    hits = [a for a in accepted if _matches(value, a.value, part)]
+    if hits:
+        note = ""
+        if len(accepted) > 1:
+            best = min(hits, key=lambda a: _distance(value, a.value, part))
+            if best.note:
+                note = f" (closest to {best.note}; {len(accepted)} conventions accepted)"
+        return Verdict(part.id, "correct",
+                       f"{part.id}: correct: {part.what}, tolerance {tol}{note}.")
+    for hint in part.hints:
+        try:
+            wrong = hint.wrong(data)
+        except Exception:  # a hint that cannot be evaluated must not break a check
+            continue
+        if _matches(value, wrong, part):
+            return Verdict(part.id, "wrong", f"{part.id}: not correct. Hint: {hint.message}")
+    return Verdict(part.id, "wrong",
+                   f"{part.id}: not within the tolerance ({tol}) of the expected "
+                   f"{part.what}. Hint: {part.generic_hint}")

@@ -1,0 +1,26 @@
+"""Hidden tests for ex10_mu_sensitivity (Sensitivity of the impact speed to μ).
+
+Run by the grader (python -m masslib.grading grade), never shipped to trainees.
+Each test is worth @points(n); its docstring is what the feedback shows.
+"""
+from masslib.grading.hidden import expect_part, points
+
+EXERCISE = "ex10"
+
+
+@points(1)
+def test_ex10a(submission):
+    """(a) impact speed of vehicle 1 with μ = 0.70, mph"""
+    expect_part(submission, "ex10a")
+
+
+@points(1)
+def test_ex10b(submission):
+    """(b) impact speed of vehicle 1 with μ = 0.60, mph"""
+    expect_part(submission, "ex10b")
+
+
+@points(2)
+def test_ex10c(submission):
+    """(c) change of that impact speed from μ = 0.70 to 0.60, percent"""
+    expect_part(submission, "ex10c")

@@ -1,0 +1,375 @@
+"""Tests of the graded exercises, the self-check and the autograder (issue 5).
+
+The expensive part, grading, runs once per module: every instructor
+solution, every blank student notebook and every bad-submission fixture of
+``tests/fixtures/grading/`` go into one submissions folder and one grader
+run.  The tests then read its gradebook and feedback.
+"""
+from __future__ import annotations
+
+import copy
+import csv
+import io
+import json
+import math
+import re
+import zipfile
+from pathlib import Path
+
+import nbformat
+import numpy as np
+import pytest
+
+from masslib.grading import build, check, evaluate, grader, keys, notebook
+from masslib.grading.spec import Part, judge, to_plain
+
+ROOT = Path(__file__).resolve().parents[1]
+SOLUTIONS = ROOT / "solutions"
+EXERCISES = ROOT / "exercises"
+FIXTURES = ROOT / "tests" / "fixtures" / "grading"
+FIXTURE_NAMES = sorted(p.stem for p in FIXTURES.glob("*.json"))
+# short limits keep the runaway fixtures quick; every solution runs far inside them
+TIMEOUT_S, CELL_TIMEOUT_S = 8.0, 2.0
+
+
+def _fixture(name):
+    return json.loads((FIXTURES / f"{name}.json").read_text(encoding="utf-8"))
+
+
+def make_bad_submission(spec: dict) -> str:
+    """Apply a fixture's edits to its base instructor notebook; return the file text."""
+    if "raw" in spec:
+        return spec["raw"]
+    nb = notebook.read(SOLUTIONS / f"{spec['base']}.ipynb")
+    for edit in spec["edits"]:
+        if "append" in edit:
+            nb.cells.append(nbformat.v4.new_code_cell(edit["append"]))
+            continue
+        gid = edit.get("cell") or edit.get("delete")
+        idx = [i for i, c in enumerate(nb.cells) if notebook.grade_id(c) == gid]
+        assert idx, f"fixture refers to unknown cell {gid}"
+        if "delete" in edit:
+            del nb.cells[idx[0]]
+        elif "source" in edit:
+            nb.cells[idx[0]].source = edit["source"]
+        elif "replace" in edit:
+            old, new = edit["replace"]
+            assert old in nb.cells[idx[0]].source
+            nb.cells[idx[0]].source = nb.cells[idx[0]].source.replace(old, new)
+    return nbformat.writes(nb)
+
+
+def _multi_notebook() -> str:
+    """One notebook holding two exercises (cells of ex11 followed by ex12)."""
+    a = notebook.read(SOLUTIONS / "ex11_combined_speed.ipynb")
+    b = notebook.read(SOLUTIONS / "ex12_weight_mass.ipynb")
+    a.cells.extend(copy.deepcopy(b.cells))
+    return nbformat.writes(a)
+
+
+@pytest.fixture(scope="module")
+def graded(tmp_path_factory):
+    subs = tmp_path_factory.mktemp("submissions")
+    (subs / "ref").mkdir()
+    (subs / "blank").mkdir()
+    for p in sorted(SOLUTIONS.glob("ex*.ipynb")):
+        (subs / "ref" / p.name).write_bytes(p.read_bytes())
+    for p in sorted(EXERCISES.glob("ex*.ipynb")):
+        (subs / "blank" / p.name).write_bytes(p.read_bytes())
+    for name in FIXTURE_NAMES:
+        spec = _fixture(name)
+        (subs / f"fx-{name}__{spec['base']}.ipynb").write_text(make_bad_submission(spec),
+                                                                encoding="utf-8")
+    (subs / "multi.ipynb").write_text(_multi_notebook(), encoding="utf-8")
+    out = tmp_path_factory.mktemp("out")
+    book = grader.grade(subs, timeout_s=TIMEOUT_S, cell_timeout_s=CELL_TIMEOUT_S)
+    fb = grader.write(book, out / "gradebook.csv")
+    rows = list(csv.DictReader(io.StringIO((out / "gradebook.csv").read_text(encoding="utf-8"))))
+    return {"book": book, "rows": {r["student"]: r for r in rows}, "feedback": fb,
+            "csv": (out / "gradebook.csv").read_text(encoding="utf-8")}
+
+
+def _feedback(graded, student):
+    return (graded["feedback"] / f"{student}.txt").read_text(encoding="utf-8")
+
+
+# ---------------------------------------------------------------- the grader
+
+def test_every_solution_scores_full_marks(graded):
+    rows = graded["rows"]
+    assert len(graded["book"].exercises) >= 12
+    for ref in graded["book"].exercises:
+        assert int(rows["ref"][ref.slug]) == ref.max_points > 0, (ref.slug, _feedback(graded, "ref"))
+    assert rows["ref"]["total"] == rows["(max)"]["total"]
+
+
+def test_every_blank_exercise_scores_zero_with_a_reason(graded):
+    row = graded["rows"]["blank"]
+    assert all(int(row[r.slug]) == 0 for r in graded["book"].exercises)
+    text = _feedback(graded, "blank")
+    assert text.count("still raises NotImplementedError") >= len(graded["book"].exercises)
+
+
+@pytest.mark.parametrize("name", FIXTURE_NAMES)
+def test_bad_submission_gets_its_documented_reason(graded, name):
+    spec = _fixture(name)
+    student = f"fx-{name}"
+    text = _feedback(graded, student)
+    for ex_id, want in spec["expect"].items():
+        slug = keys.exercise(ex_id).slug
+        assert int(graded["rows"][student][slug]) == want["points"], text
+        assert want["reason"] in text, text
+
+
+def test_run_goes_on_after_bad_submissions(graded):
+    # the notebooks sorted after the runaway ones were still graded
+    assert graded["rows"]["multi"]["total"] != "0"
+    assert int(graded["rows"]["ref"]["total"]) > 0
+
+
+def test_one_notebook_may_hold_several_exercises(graded):
+    row = graded["rows"]["multi"]
+    for ex_id in ("ex11", "ex12"):
+        ref = next(r for r in graded["book"].exercises if r.id == ex_id)
+        assert int(row[ref.slug]) == ref.max_points
+    assert int(row["ex01_skid_speed"]) == 0
+    assert "not submitted" in _feedback(graded, "multi")
+
+
+def test_feedback_reveals_no_expected_value_and_no_hidden_test_code(graded):
+    hidden = "\n".join(p.read_text(encoding="utf-8") for p in (SOLUTIONS / "tests").glob("*.py"))
+    code_lines = {ln.strip() for ln in hidden.splitlines()
+                  if ln.strip().startswith(("expect_", "PROBES", "cases", "@points"))}
+    values = []
+    for ex in keys.registry().values():
+        for part in ex.parts:
+            for acc in part.accepted(ex.data):
+                if isinstance(acc.value, float) and abs(acc.value) > 0.05:
+                    values += [f"{acc.value:.2f}", f"{acc.value:.3f}"]
+    for path in graded["feedback"].glob("*.txt"):
+        text = path.read_text(encoding="utf-8")
+        for line in code_lines:
+            assert line not in text, (path.name, line)
+        numbers = set(re.findall(r"-?\d+\.\d+", text))
+        leaked = numbers & set(values)
+        assert not leaked, (path.name, leaked)
+
+
+def test_gradebook_layout(graded):
+    lines = graded["csv"].splitlines()
+    assert lines[0].startswith("student,ex01_skid_speed,")
+    assert lines[0].endswith(",total")
+    assert lines[1].startswith("(max),")
+    students = [ln.split(",")[0] for ln in lines[2:]]
+    assert students == sorted(students)
+
+
+def test_rerun_gives_identical_gradebook_and_feedback(tmp_path):
+    subs = tmp_path / "subs"
+    subs.mkdir()
+    (subs / "alice__ex12.ipynb").write_bytes((SOLUTIONS / "ex12_weight_mass.ipynb").read_bytes())
+    (subs / "bob__ex12.ipynb").write_text(make_bad_submission(_fixture("wrong_answer_hint")),
+                                          encoding="utf-8")
+    (subs / "carol__ex12.ipynb").write_text(make_bad_submission(_fixture("tamper_masslib")),
+                                            encoding="utf-8")
+    outs = []
+    for k in range(2):
+        book = grader.grade(subs, timeout_s=TIMEOUT_S, cell_timeout_s=CELL_TIMEOUT_S)
+        fb = grader.write(book, tmp_path / f"run{k}" / "gb.csv")
+        outs.append(((tmp_path / f"run{k}" / "gb.csv").read_bytes(),
+                     {p.name: p.read_bytes() for p in fb.glob("*.txt")}))
+    assert outs[0] == outs[1]
+    assert b"alice,0,0,0,0,0,0,0,0,0,0,0,4,4" in outs[0][0]
+
+
+def test_submission_naming(tmp_path):
+    for rel in ("ann/ex01_skid_speed.ipynb", "ann/extra.ipynb", "ben__ex02.ipynb", "cy.ipynb",
+                ".hidden/x.ipynb", "ann/.ipynb_checkpoints/ex01_skid_speed-checkpoint.ipynb"):
+        (tmp_path / rel).parent.mkdir(parents=True, exist_ok=True)
+        (tmp_path / rel).write_text("{}", encoding="utf-8")
+    found = [(s, p.relative_to(tmp_path).as_posix()) for s, p in grader.discover(tmp_path)]
+    assert found == [("ann", "ann/ex01_skid_speed.ipynb"), ("ann", "ann/extra.ipynb"),
+                     ("ben", "ben__ex02.ipynb"), ("cy", "cy.ipynb")]
+
+
+# ------------------------------------------------------- exercises vs solutions
+
+def test_student_exercises_are_in_sync_with_solutions():
+    assert build.build(SOLUTIONS, EXERCISES, check_only=True) == []
+    for src in build.solution_notebooks(SOLUTIONS):
+        assert (EXERCISES / src.name).read_text(encoding="utf-8") == build.student_text(src)
+
+
+def test_at_least_twelve_exercises_each_with_hidden_tests():
+    refs = grader.load_references(SOLUTIONS)
+    assert len(refs) >= 12
+    assert sorted(refs) == sorted(keys.registry())
+    for ref in refs.values():
+        assert ref.max_points > 0 and ref.locked and ref.solutions
+
+
+def test_student_notebooks_hold_no_solution():
+    for src in build.solution_notebooks(SOLUTIONS):
+        text = (EXERCISES / src.name).read_text(encoding="utf-8")
+        assert build.BEGIN not in text and build.END not in text
+        for cell in notebook.read(src).cells:
+            for region in build.solution_regions(cell.source):
+                assert region not in text
+
+
+def test_strip_solutions_keeps_code_outside_markers():
+    src = f"x = 1\n    {build.BEGIN}\n    y = 2\n    {build.END}\nz = 3"
+    assert build.strip_solutions(src) == (
+        "x = 1\n    # YOUR CODE HERE\n    raise NotImplementedError()\nz = 3")
+    with pytest.raises(ValueError):
+        build.strip_solutions(f"{build.BEGIN}\nunbalanced")
+
+
+def test_given_cells_match_the_keys():
+    """The numbers a trainee sees are the numbers the key grades against."""
+    for ex in keys.registry().values():
+        nb = notebook.read(SOLUTIONS / f"{ex.slug}.ipynb")
+        given = [c for c in nb.cells if notebook.info(c).get("role") == "given"]
+        assert len(given) == 1
+        ns = {}
+        exec(given[0].source, ns)
+        for name, value in ex.data.items():
+            got = ns[name]
+            assert (tuple(got) if isinstance(got, (list, tuple)) else got) == (
+                tuple(value) if isinstance(value, (list, tuple)) else value), (ex.id, name)
+
+
+def test_every_question_states_units_and_tolerance():
+    for ex in keys.registry().values():
+        nb = notebook.read(SOLUTIONS / f"{ex.slug}.ipynb")
+        text = "\n".join(c.source for c in nb.cells if c.cell_type == "markdown")
+        for part in ex.parts:
+            assert f"Tolerance: {part.tolerance_text()}" in text
+            assert f"Check id: `{part.id}`" in text
+            if part.unit:
+                assert f"(unit: {part.unit})" in text
+
+
+def test_exercise_numbers_differ_from_the_broadside_case():
+    broadside = {9.96, 9.64, 86.4, 92.0, 68.2, 4.78}
+    for ex in keys.registry().values():
+        flat = []
+        for v in ex.data.values():
+            flat += list(v) if isinstance(v, (list, tuple)) else [v]
+        assert not broadside & {x for x in flat if isinstance(x, float)}, ex.id
+
+
+# ------------------------------------------------------------- the self-check
+
+def _expected(part_id):
+    ex, part = keys.find_part(part_id)
+    return ex, part, part.accepted(ex.data)[0].value
+
+
+def test_every_part_accepts_its_expected_value_and_names_the_tolerance():
+    for ex in keys.registry().values():
+        for part in ex.parts:
+            for acc in part.accepted(ex.data):
+                v = judge(part, ex.data, acc.value)
+                assert v.ok, (part.id, v.message)
+                assert part.tolerance_text() in v.message
+
+
+def test_both_skid_constants_are_accepted_and_named():
+    ex, part = keys.find_part("ex01a")
+    exact, report = (a.value for a in part.accepted(ex.data))
+    assert "29.94" in evaluate("ex01a", exact).message
+    assert "rounded 30" in evaluate("ex01a", report).message
+    assert evaluate("ex01a", exact * 1.004).ok
+    assert not evaluate("ex01a", exact * 1.02).ok
+
+
+@pytest.mark.parametrize("part_id, wrong, hint", [
+    ("ex01b", lambda e: e / math.sqrt(2), "used 15"),
+    ("ex01b", lambda e: e * 22 / 15, "ft/s"),
+    ("ex03a", lambda e: 0.80, "Only the front wheels were locked"),
+    ("ex03b", lambda e: keys.find_part("ex03c")[1].accepted(keys.exercise("ex03").data)[0].value,
+     "Only the front wheels were locked"),
+    ("ex12a", lambda e: 4260.0 / 32.2, "slugs"),
+    ("ex12b", lambda e: 0.5 * 4260.0 * (45 * 22 / 15) ** 2, "Weight vs mass"),
+    ("ex09a", lambda e: keys.find_part("ex09b")[1].accepted(keys.exercise("ex09").data)[0].value,
+     "impulse-direction definition"),
+    ("ex09b", lambda e: keys.find_part("ex09a")[1].accepted(keys.exercise("ex09").data)[0].value,
+     "scalar-speed definition"),
+    ("ex05a", lambda e: math.radians(e), "radians"),
+    ("ex04d", lambda e: math.radians(e), "radians"),
+    ("ex07d", lambda e: e * 180 / math.pi, "Degrees vs radians"),
+    ("ex05d", None, "β³/27"),
+    ("ex11b", lambda e: keys.find_part("ex11a")[1].accepted(keys.exercise("ex11").data)[0].value
+     + 22.0, "Speeds do not add"),
+])
+def test_common_wrong_answers_get_their_hint(part_id, wrong, hint):
+    ex, part, expected = _expected(part_id)
+    if wrong is None:  # the printed eq 3-22
+        value = part.hints[0].wrong(ex.data)
+    else:
+        value = wrong(expected)
+    v = evaluate(part_id, value)
+    assert v.status == "wrong" and hint in v.message, v.message
+
+
+@pytest.mark.parametrize("answer, words", [
+    ("11.0", "not the text"), ([11.0], "not a list holding one number"),
+    (None, "got a NoneType"), (float("nan"), "not a finite number"), (True, "got a bool"),
+    ({"mass": 11.0}, "got a dict"),
+])
+def test_wrong_types_are_reported_as_such(answer, words):
+    v = evaluate("ex12a", answer)
+    assert v.status == "type" and words in v.message, v.message
+
+
+def test_numpy_values_are_accepted():
+    ex, part, expected = _expected("ex12a")
+    assert evaluate("ex12a", np.float64(expected)).ok
+    assert evaluate("ex12a", np.array(expected)).ok
+    assert evaluate("ex08a", np.int64(20)).ok
+    assert evaluate("ex08a", 20.0).ok and not evaluate("ex08a", 20.5).ok
+
+
+def test_choices_are_case_insensitive_and_checked():
+    assert evaluate("ex08c", " Underdetermined ").ok
+    assert evaluate("ex08e", "no").ok
+    assert evaluate("ex08e", "maybe").status == "type"
+
+
+def test_messages_never_contain_the_expected_value():
+    for ex in keys.registry().values():
+        for part in ex.parts:
+            if part.kind != "number":
+                continue
+            e = part.accepted(ex.data)[0].value
+            for trial in (e * 1.3, -e, e / 7.0):
+                msg = evaluate(part.id, trial).message
+                for fmt in ("{:.1f}", "{:.2f}", "{:.3f}", "{:.4g}"):
+                    if abs(e) >= 0.05:
+                        assert fmt.format(e) not in msg, (part.id, msg)
+
+
+def test_check_prints_one_line_and_handles_unknown_ids(capsys):
+    check("ex12a", 4260.0 / 386.4)
+    check("ex99z", 1.0)
+    check("ex12", 1.0)
+    out = capsys.readouterr().out.splitlines()
+    assert out[0].startswith("✔ ex12a: correct")
+    assert "unknown check id" in out[1]
+    assert "several parts" in out[2]
+
+
+def test_to_plain_never_keeps_foreign_objects():
+    class Sneaky(float):
+        pass
+
+    assert to_plain(Sneaky(2.0)) == 2.0 and type(to_plain(Sneaky(2.0))) is float
+    assert to_plain(object()) == {"__type__": "object"}
+    assert to_plain((1, 2.5)) == [{"__int__": 1}, 2.5]
+    assert to_plain(np.arange(2)) == [{"__int__": 0}, {"__int__": 1}]
+
+
+def test_part_rejects_unknown_kind():
+    with pytest.raises(ValueError):
+        Part("x01a", "x", "x", "", lambda d: 1.0, kind="matrix")
