@@ -1,0 +1,102 @@
+"""Interactive skid-to-stop calculator for lesson 02 (eqs 6-1, 6-2).
+
+The panel takes a skid length and a drag factor and shows
+
+* the skid-to-stop speed S = √(C·d·f) (eq 6-2) with the constant of your
+  choice (the exact 29.94 or the report's rounded 30);
+* a distance-versus-speed chart: how far a car needs to stop from each
+  speed at this drag factor, with dry asphalt (0.75) and grass (0.45) for
+  reference (the Table 5-7 values);
+* how the speed falls along the skid: most of the speed is lost in the
+  last few feet, because the distance still to go grows with speed squared.
+
+All physics comes from :mod:`masslib.handcalc`; this module only draws.
+"""
+from __future__ import annotations
+
+import ipywidgets as widgets
+import numpy as np
+
+from .. import handcalc
+from ..units import SKID_CONSTANT_EXACT, SKID_CONSTANT_REPORT
+from .panel import Panel
+
+#: Reference drag factors drawn on the chart (Table 5-7: asphalt, grass median).
+REFERENCE_DRAG = (("dry asphalt, f = 0.75 (Table 5-7)", 0.75),
+                  ("grass, f = 0.45 (Table 5-7)", 0.45))
+
+
+def skid_readout(distance_ft, drag_factor, constant):
+    """The read-out line of the panel: the speed with the chosen constant and the other, mph."""
+    other = SKID_CONSTANT_REPORT if constant != SKID_CONSTANT_REPORT else SKID_CONSTANT_EXACT
+    s = handcalc.skid_speed_mph(distance_ft, drag_factor, constant=constant)
+    s_other = handcalc.skid_speed_mph(distance_ft, drag_factor, constant=other)
+    return (f"<b>S = √({constant:.2f} × {distance_ft:.1f} ft × {drag_factor:.2f}) = {s:.1f} mph</b>"
+            f" &nbsp; (with C = {other:.2f}: {s_other:.2f} mph; difference "
+            f"{abs(s - s_other):.2f} mph)")
+
+
+def _draw(fig, distance_ft, drag_factor, constant):
+    s0 = handcalc.skid_speed_mph(distance_ft, drag_factor, constant=constant)
+    ax1, ax2 = fig.subplots(1, 2)
+    speeds = np.linspace(0.0, 80.0, 161)
+    for label, f in REFERENCE_DRAG:
+        ax1.plot(speeds, [handcalc.stopping_distance_ft(v, f) for v in speeds], "--", lw=1,
+                 label=label)
+    ax1.plot(speeds, [handcalc.stopping_distance_ft(v, drag_factor) for v in speeds], "k-",
+             lw=2, label=f"your f = {drag_factor:.2f}")
+    ax1.plot([s0], [distance_ft], "ro", label=f"{distance_ft:.0f} ft → {s0:.1f} mph")
+    ax1.set_xlabel("speed at the start of the skid (mph)")
+    ax1.set_ylabel("skid distance to stop (ft)")
+    ax1.set_title("Distance to stop vs speed")
+    ax1.set_xlim(0, 80)
+    ax1.set_ylim(0, 400)
+    ax1.grid(True, alpha=0.3)
+    ax1.legend(fontsize=7, loc="upper left")
+
+    d = np.linspace(0.0, distance_ft, 101)
+    v = [handcalc.speed_after_skid_mph(s0, x, drag_factor, constant=constant) for x in d]
+    ax2.plot(d, v, "k-", lw=2)
+    ax2.axhline(s0 / 2.0, color="gray", lw=0.8, ls=":")
+    half = distance_ft * 0.75  # v² falls linearly: half the speed is left after 3/4 of the way
+    ax2.plot([half], [s0 / 2.0], "o", color="gray")
+    ax2.annotate("half the speed is left\nafter 3/4 of the skid", (half, s0 / 2.0),
+                 textcoords="offset points", xytext=(-110, -30), fontsize=7)
+    ax2.set_xlabel("distance along the skid (ft)")
+    ax2.set_ylabel("speed (mph)")
+    ax2.set_title("Speed along the skid")
+    ax2.set_xlim(0, max(distance_ft, 1.0))
+    ax2.set_ylim(0, max(s0 * 1.1, 1.0))
+    ax2.grid(True, alpha=0.3)
+    fig.tight_layout()
+    return skid_readout(distance_ft, drag_factor, constant)
+
+
+def build_skid_panel(distance_ft=86.4, drag_factor=0.75, constant=SKID_CONSTANT_EXACT) -> Panel:
+    """Sliders for skid length and drag factor, a constant selector, two charts.
+
+    Parameters
+    ----------
+    distance_ft : float
+        Initial skid length, ft (5 … 300).
+    drag_factor : float
+        Initial drag factor f, g (0.1 … 1.2).
+    constant : float
+        29.94 (exact, default) or 30 (eq 6-2 as printed).
+
+    Returns
+    -------
+    Panel
+        ``panel.controls`` holds ``distance_ft``, ``drag_factor``, ``constant``.
+    """
+    controls = {
+        "distance_ft": widgets.FloatSlider(value=distance_ft, min=5.0, max=300.0, step=0.5,
+                                           description="skid d (ft)", continuous_update=False),
+        "drag_factor": widgets.FloatSlider(value=drag_factor, min=0.1, max=1.2, step=0.01,
+                                           description="drag f (g)", continuous_update=False),
+        "constant": widgets.ToggleButtons(
+            options=[("C = 29.94 (exact)", SKID_CONSTANT_EXACT),
+                     ("C = 30 (eq 6-2 as printed)", float(SKID_CONSTANT_REPORT))],
+            value=float(constant), description="constant"),
+    }
+    return Panel(controls, _draw, figsize=(9.0, 3.8))
