@@ -269,3 +269,54 @@ def test_render_png_is_4_to_3():
     g = gdu_with_post()
     img = mpimg.imread(io.BytesIO(g.png(zoom=3)), format="png")
     assert img.shape[:2] == (576, 768)
+
+
+# ---------------------------------------------------------------- Tektronix 4006-1 stand-in
+from masslib.devices import tek4006 as tek  # noqa: E402
+
+
+def test_tek_address_example_from_the_spec():
+    # devices.md §4: (0, 0) then (1023, 779)
+    assert tek.encode_polyline([(0, 0), (1023, 779)]).hex(" ").upper() == \
+        "1D 20 60 20 40 38 6B 3F 5F"
+
+
+def test_tek_short_forms():
+    assert tek.encode_address(5, 0, last=(3, 0)) == bytes([0x40 | 5])       # only Lo X
+    assert tek.encode_address(40, 0, last=(3, 0)) == bytes([0x60, 0x21, 0x48])  # Hi X needs Lo Y
+
+
+@settings(max_examples=60, deadline=None)
+@given(st.lists(st.tuples(st.integers(0, 1023), st.integers(0, 779)), min_size=2, max_size=6))
+def test_tek_terminal_decodes_what_is_encoded(points):
+    term = tek.TekTerminal()
+    term.feed(tek.encode_polyline(points))
+    assert term.vectors == len(points) - 1
+    for x, y in points:
+        assert term.screen[779 - y, x]
+
+
+def test_tek_storage_tube_keeps_trails_until_erase():
+    pb = Playback.from_output(synthetic())
+    trails = tek.TekInterpreter(pb, mode="trails")
+    trails.run(every=10)
+    redraw = tek.TekInterpreter(pb, mode="redraw")
+    redraw.run(every=10)
+    assert trails.term.screen.sum() > redraw.term.screen.sum()
+    trails.term.feed(bytes([tek.ESC, tek.FF]))
+    assert trails.term.screen.sum() == 0
+
+
+def test_tek_keys_table_5_8():
+    pb = Playback.from_output(synthetic())
+    t = tek.TekInterpreter(pb)
+    t.key(0x13)
+    t.step()
+    assert t.frame == 0
+    t.key(0x11)
+    t.key(ord("A"))
+    t.step()
+    assert t.term.text[-2].startswith("T   0.00")
+    t.key(ord("X"))                  # no magnification on the 4006: ignored
+    t.key(0x03)
+    assert not t.step() and "END OF DISPLAY" in t.term.text
