@@ -320,3 +320,13 @@ def test_tek_keys_table_5_8():
     t.key(ord("X"))                  # no magnification on the 4006: ignored
     t.key(0x03)
     assert not t.step() and "END OF DISPLAY" in t.term.text
+
+
+def test_vehicle_corners_match_vehicle_outline():
+    from masslib.devices.gdu import vehicle_corners_ft
+    from masslib.examples import broadside
+
+    v = broadside().ford
+    mine = vehicle_corners_ft(v.front_bumper_in, v.rear_bumper_in, v.width_in, 3.0, -2.0, 182.0)
+    ref = v.outline_ft(3.0, -2.0, 182.0)
+    assert sorted(map(tuple, np.round(mine, 9))) == sorted(map(tuple, np.round(ref, 9)))
