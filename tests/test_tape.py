@@ -116,6 +116,33 @@ def test_22k_with_noise():
     assert r.data == PAYLOAD
 
 
+def foreign_kcs(data, fs, *, stop_bits=3, leader_s=1.2, continuous=True, square=False):
+    """An independent KCS writer (not ours): whole-sample bits, phase optionally reset."""
+    bits = [1] * int(leader_s * 300)
+    for b in data:
+        bits += [0] + [(b >> i) & 1 for i in range(8)] + [1] * stop_bits
+    bits += [1] * 30
+    n, phase, out = int(round(fs / 300)), 0.0, []
+    for bit in bits:
+        f = 2400.0 if bit else 1200.0
+        phase = phase if continuous else 0.0
+        seg = np.sin(phase + 2 * np.pi * f * np.arange(n) / fs)
+        phase = (phase + 2 * np.pi * f * n / fs) % (2 * np.pi)
+        out.append(np.sign(seg) if square else seg)
+    return np.concatenate(out)
+
+
+@pytest.mark.parametrize("rate,continuous,square,polarity", [
+    (22050, True, False, 1), (44100, False, True, -1), (32000, False, False, -1),
+    (48000, True, True, 1)])
+def test_reads_other_standard_recordings(tmp_path, rate, continuous, square, polarity):
+    x = polarity * 0.6 * foreign_kcs(PAYLOAD[:150], rate, continuous=continuous, square=square)
+    tape.write_wav(x, tmp_path / "other.wav", sample_rate=rate, sample_width=1)
+    assert tape.decode_wav(tmp_path / "other.wav") == PAYLOAD[:150]
+    noisy = tape.tape_channel(x, rate, wow=(0.05, 0.5), snr_db=6.0, seed=2)
+    assert decode_samples(noisy, rate).data == PAYLOAD[:150]
+
+
 # --- tape faults: one error each -----------------------------------------
 
 def test_no_leader_silence_and_noise():
