@@ -141,6 +141,39 @@ def test_cli_json(tmp_path):
     assert (tmp_path / "mass_001.crash.json").is_file()
 
 
+
+def test_pre_crash_area_execute_and_combined_display(session, tmp_path):
+    import shutil
+    from masslib.workstation import MassOS
+
+    lib = tmp_path / "lib"
+    shutil.copytree(session.workstation.os.library.directory, lib)
+    os_ = MassOS(lib)
+    assert os_.old(1).ok and os_.pre_crash_mode().ok
+    os_.command(0x30, 1000)                                   # final time 1 s (x 1000)
+    os_.command(0x2F, 10)
+    for v, (x, y, heading, speed) in ((1, (0, -5000, 90, 700)), (2, (3000, 0, -178, 100))):
+        os_.command(0x1F, x, y, vehicle=v)
+        os_.command(0x1E, heading, vehicle=v)
+        os_.command(0x1C, speed, vehicle=v)
+        os_.command(0x09, 75, 75, 75, 75, vehicle=v, zone=1)
+    os_.save(1)
+    assert os_.save(1).message == "FILE 001 SAVED"
+    r = os_.execute_pre_crash()
+    assert r.ok, r.message
+    pre = os_.load_output(1, "pre")
+    assert pre["tracks"][0]["t_s"][-1] == pytest.approx(1.0)
+    assert os_.library.status(1) == {"file": 1, "data": True, "pre": "current",
+                                     "post": "stale", "crash": "stale"}
+    g = os_.gdu
+    g.special("PR")
+    assert g.state == "SHOW" and g.playback.kind == "pre"
+    g.special("E")
+    assert g.playback.kind == "combined"
+    longest = lambda out: max(len(tr["t_s"]) for tr in out["tracks"])  # noqa: E731
+    assert g.playback.n_frames == longest(pre) + longest(os_.load_output(1, "post"))
+
+
 # ---------------------------------------------------------------- notebook front ends
 def test_tablet_panel_click_becomes_a_pick(tmp_path):
     from matplotlib.backend_bases import MouseEvent
