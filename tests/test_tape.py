@@ -188,6 +188,28 @@ def test_carrier_lost_mid_byte(clean_square):
     assert info.value.offset == 30
 
 
+def test_carrier_lost_between_bytes_is_not_silent(clean_square):
+    x = clean_square.copy()
+    a = int((1.0 + 40 * 11 / 300) * FS)
+    x[a:a + int(3 * 11 / 300 * FS)] = 0.0  # three whole frames vanish
+    with pytest.raises(tape.TruncatedTapeError, match="carrier"):
+        decode_samples(x, FS)
+
+
+def test_dropout_across_leader_end(clean_square):
+    x = clean_square.copy()
+    x[int(0.98 * FS):int(1.04 * FS)] = 0.0  # end of leader and the first byte's start
+    with pytest.raises((tape.TruncatedTapeError, tape.NoLeaderError)):
+        decode_samples(x, FS)
+
+
+def test_recording_ends_inside_a_start_bit(clean_square):
+    cut = int((1.0 + (7 * 11 + 0.6) / 300) * FS)  # 0.6 bit into byte 7's start bit
+    with pytest.raises(tape.TruncatedTapeError) as info:
+        decode_samples(clean_square[:cut], FS)
+    assert info.value.offset == 7
+
+
 def test_unsupported_wav(tmp_path):
     (tmp_path / "junk.wav").write_bytes(b"RIFF1234WAVEnot really")
     with pytest.raises(tape.UnsupportedWavError):

@@ -21,9 +21,11 @@ Steps, all vectorised with numpy:
 4. Classify half-cycles as mark or space with a threshold at the geometric
    mean of the two nominal lengths, refined by a two-means step.
 5. Leader: the first stretch of ≥ 0.9 s with no run of two space
-   half-cycles.  Frames: from each start edge (a space run after mark),
-   eleven one-bit slots by count; each slot votes by how much of it is
-   mark.  Start slot must be space, stop slots mark.
+   half-cycles and no loss of carrier.  Frames: from each start edge (a
+   space run after mark), eleven one-bit slots by count; each slot votes by
+   how much of it is mark.  Start slot must be space, stop slots mark.
+   A loss of carrier inside a frame or between two frames, or a recording
+   that ends inside a frame, is a truncation: bytes were lost.
 
 The only Python-level loop runs once per byte.
 """
@@ -229,17 +231,18 @@ def decode_samples(samples, sample_rate) -> DecodeResult:
     is_space = (d >= thr) & ~weak
     is_mark = (d < thr) & ~weak
 
-    # Leader: ≥ 0.9 s without a pair of consecutive space half-cycles.
+    # Leader: ≥ 0.9 s of mark, without a pair of consecutive space
+    # half-cycles and without a loss of carrier.
     pair = np.flatnonzero(is_space[:-1] & is_space[1:])
     run_starts = pair[np.concatenate([[True], np.diff(pair) > 1])] if pair.size else pair
-    edges_t = np.concatenate([[tc[0]], tc[run_starts], [tc[-1]]])
+    events = np.union1d(run_starts, np.flatnonzero(weak))
+    edges_t = np.concatenate([[tc[0]], tc[events], [tc[-1]]])
     lengths = np.diff(edges_t) / fs
     long_runs = np.flatnonzero(lengths >= MIN_LEADER_S)
-    # A leader must itself carry tone (not a stretch of "no carrier").
     leader_idx = None
     for r in long_runs:
-        h0 = 0 if r == 0 else run_starts[r - 1] + 2
-        h1 = run_starts[r] if r < run_starts.size else d.size
+        h0 = 0 if r == 0 else events[r - 1] + 1
+        h1 = events[r] if r < events.size else d.size
         seg_mark = is_mark[h0:h1]
         if seg_mark.size and seg_mark.mean() > 0.9:
             leader_idx = (h0, h1)
@@ -280,6 +283,7 @@ def decode_samples(samples, sample_rate) -> DecodeResult:
     framing = []
     search = P[max(h1 - 1, 0)]
     k = bisect_left(cand_pos, search)
+    prev_end = h1  # half-cycle index where the leader or the previous frame ended
     while k < len(cand_pos):
         p0 = cand_pos[k]
         if p0 + 10.5 > p_end:
@@ -287,6 +291,9 @@ def decode_samples(samples, sample_rate) -> DecodeResult:
         hs, he = cand[k], min(np.searchsorted(P, p0 + 11.0), H)
         if W[he] - W[hs] > 0:
             raise TruncatedTapeError(len(data), bytes(data), "the carrier drops out")
+        if W[hs] - W[prev_end] > 0:
+            raise TruncatedTapeError(len(data), bytes(data),
+                                     "the carrier drops out (whole bytes may be lost)")
         frac = np.diff(mark_measure(p0 + slots))
         frac[10] = frac[10] / max(min(1.0, p_end - p0 - 10.0), 1e-9)
         if frac[0] >= 0.5:  # not a start bit after all
@@ -296,7 +303,14 @@ def decode_samples(samples, sample_rate) -> DecodeResult:
         data.append(int(np.dot(bits, 1 << np.arange(8))))
         if not (frac[9] > 0.5 and frac[10] > 0.5):
             framing.append(len(data) - 1)
-        k = bisect_left(cand_pos, p0 + 9.5, lo=k + 1)
+        prev_end = he
+        search = p0 + 9.5
+        k = bisect_left(cand_pos, search, lo=k + 1)
+    # A start bit in the last frame-length of the recording that never became a
+    # byte: the recording ends inside that frame.
+    late = np.flatnonzero(is_space & (P[:-1] >= search) & (P[:-1] > p_end - 11.0))
+    if late.size and (data or leader_idx is not None):
+        raise TruncatedTapeError(len(data), bytes(data), "the recording ends")
     if not data and h0 > 0 and run_starts.size and run_starts[0] < h0:
         raise NoLeaderError("no leader: tones with data come before the first ≥ 0.9 s "
                             "of mark, and nothing decodes after it")
