@@ -308,7 +308,7 @@ def decode_samples(samples, sample_rate) -> DecodeResult:
         k = bisect_left(cand_pos, search, lo=k + 1)
     # A start bit in the last frame-length of the recording that never became a
     # byte: the recording ends inside that frame.
-    late = np.flatnonzero(is_space & (P[:-1] >= search) & (P[:-1] > p_end - 11.0))
+    late = pair[(P[pair] >= search) & (P[pair] > p_end - 11.0)]
     if late.size and (data or leader_idx is not None):
         raise TruncatedTapeError(len(data), bytes(data), "the recording ends")
     if not data and h0 > 0 and run_starts.size and run_starts[0] < h0:
