@@ -1,0 +1,160 @@
+"""The three phases of the broadside collision, interactively (lesson 01).
+
+:func:`build_phases_panel` runs, for a chosen pair of separation speeds, the
+post-impact slide of both cars (TRAJECT, :meth:`BroadsideCase.simulate`)
+and the impact analysis (CRASH, :meth:`BroadsideCase.crash`) and shows
+
+* the reconstructed scene: roads, the asphalt/grass edge, the impact point;
+* the pre-impact approach directions (θ₁o = 90°, θ₂o = 182° in the drawing's
+  frame) drawn back from the impact point;
+* both post-impact paths with vehicle outlines at separation and at rest,
+  and the reconstructed rest positions to aim for;
+* in the read-out: the impact speeds CRASH infers and how far each car
+  stops from its rest position.
+
+:func:`draw_scene` draws the same picture on any matplotlib axes.
+The scene is reconstructed (Fig. 5-5 is missing from the report): the
+figure says so.
+"""
+from __future__ import annotations
+
+import math
+
+import ipywidgets as widgets
+import numpy as np
+
+from ..examples import broadside
+from ..examples.broadside import FORD_FINAL_TRACTIVE_EFFORT
+from .panel import Panel
+
+COLORS = ("C0", "C3")
+NAMES = ("Chevrolet", "Ford")
+
+
+def _outline(ax, vehicle, x, y, heading, color, **kw):
+    o = vehicle.outline_ft(x, y, heading)
+    ax.fill(o[:, 0], o[:, 1], facecolor="none", edgecolor=color, **kw)
+    front = (o[0] + o[1]) / 2.0
+    ax.plot([x, front[0]], [y, front[1]], color=color, lw=0.8, **{k: v for k, v in kw.items()
+                                                                      if k == "ls"})
+
+
+def draw_scene(ax, case, trajectories=None, *, approach_ft=35.0):
+    """Draw the broadside scene and, if given, both post-impact trajectories.
+
+    Parameters
+    ----------
+    ax : matplotlib Axes
+    case : BroadsideCase
+    trajectories : pair of Trajectory, optional
+        Post-impact runs of the Chevrolet and the Ford.
+    approach_ft : float
+        Length of the pre-impact approach arrows, ft.
+    """
+    sc = case.scene
+    xg = sc.grass_boundary_ft[0][0]
+    ax.axvspan(-80.0, xg, color="#cfe8c4", zorder=0, label="grass median")
+    for line in sc.road_edges_ft:
+        xs, ys = zip(*line)
+        ax.plot(xs, ys, color="0.5", lw=1.0, zorder=1)
+    for i, veh in enumerate(case.vehicles):
+        th = math.radians(sc.heading_deg[i])
+        x0, y0 = sc.separation_ft[i]
+        sx, sy = x0 - approach_ft * math.cos(th), y0 - approach_ft * math.sin(th)
+        ax.annotate("", xy=(x0, y0), xytext=(sx, sy),
+                    arrowprops=dict(arrowstyle="-|>", color=COLORS[i], lw=1.2, ls="--"))
+        ax.text(sx + (2.0 if i == 0 else 0.0), sy + (0.0 if i == 0 else 2.0),
+                f"{NAMES[i]}\npre-impact", color=COLORS[i], fontsize=7,
+                ha="left" if i == 0 else "center", va="bottom")
+        _outline(ax, veh, x0, y0, sc.heading_deg[i], COLORS[i], lw=1.5)
+        rx, ry = sc.rest_ft[i]
+        ax.plot([rx], [ry], "*", color=COLORS[i], ms=11, mec="k", mew=0.5,
+                label=f"{NAMES[i]} rest (reconstructed)")
+    ax.plot([0.0], [0.0], "kx", ms=9, mew=2, label="impact point")
+    if trajectories is not None:
+        for i, (veh, t) in enumerate(zip(case.vehicles, trajectories)):
+            ax.plot(t.x_ft, t.y_ft, color=COLORS[i], lw=1.8, label=f"{NAMES[i]} post-impact path")
+            step = max(1, int(round(0.75 / t.dt_s)))
+            for k in range(step, len(t.t_s) - 1, step):
+                _outline(ax, veh, t.x_ft[k], t.y_ft[k], t.heading_deg[k], COLORS[i], lw=0.5,
+                         alpha=0.5)
+            _outline(ax, veh, t.x_ft[-1], t.y_ft[-1], t.heading_deg[-1], COLORS[i], lw=1.5)
+    ax.set_xlim(-50.0, 50.0)
+    ax.set_ylim(-50.0, 125.0)
+    ax.set_aspect("equal")
+    ax.set_xlabel("x (ft), drawing frame")
+    ax.set_ylabel("y (ft), drawing frame")
+    ax.grid(alpha=0.25)
+    ax.set_title(f"Broadside case, scene {sc.label.split(' ')[0]}", fontsize=10)
+
+
+def run_phases(case, chevrolet_speed_mph, ford_speed_mph, ford_rear_locked=True):
+    """TRAJECT for both cars from the given separation speeds, then CRASH.
+
+    Returns
+    -------
+    (trajectories pair, ImpactResult)
+    """
+    te_ford = FORD_FINAL_TRACTIVE_EFFORT if ford_rear_locked else (0.0, 0.0, 0.0, 0.0)
+    t1 = case.simulate(0, speed_mph=chevrolet_speed_mph)
+    t2 = case.simulate(1, speed_mph=ford_speed_mph, tractive_effort_pct=te_ford)
+    return (t1, t2), case.crash((t1, t2))
+
+
+def _draw(fig, case, chevrolet_speed_mph, ford_speed_mph, ford_rear_locked):
+    trajs, res = run_phases(case, chevrolet_speed_mph, ford_speed_mph, ford_rear_locked)
+    ax, ax2 = fig.subplots(1, 2, gridspec_kw={"width_ratios": [1.25, 1]})
+    draw_scene(ax, case, trajs)
+    ax.legend(fontsize=6, loc="upper left")
+    for i, t in enumerate(trajs):
+        ax2.plot(t.t_s, t.speed_mph, color=COLORS[i], label=f"{NAMES[i]} speed")
+    ax2.set_xlabel("time after separation (s)")
+    ax2.set_ylabel("c.g. speed (mph)")
+    ax2.set_title("post-impact speed (TRAJECT)", fontsize=10)
+    ax2.grid(alpha=0.3)
+    ax2.legend(fontsize=7)
+    fig.tight_layout()
+    lines = []
+    for i, t in enumerate(trajs):
+        rx, ry = case.scene.rest_ft[i]
+        miss = math.hypot(t.rest_position_ft[0] - rx, t.rest_position_ft[1] - ry)
+        state = "at rest" if t.stopped else "<b>still moving after 60 s</b>"
+        lines.append(f"{NAMES[i]}: path {t.distance_ft:.1f} ft, {state}, "
+                     f"{miss:.1f} ft from the reconstructed rest position")
+    v = res.impact_speed_mph
+    return (f"<b>CRASH impact speeds: Chevrolet {v[0]:.1f} mph, Ford {v[1]:.1f} mph</b> "
+            f"(Table 5-10: 68.2 and 4.78)<br>" + "<br>".join(lines))
+
+
+def build_phases_panel(chevrolet_speed_mph=30.0, ford_speed_mph=40.0, ford_rear_locked=True,
+                       case=None) -> Panel:
+    """Separation-speed sliders driving TRAJECT for both cars and CRASH.
+
+    Parameters
+    ----------
+    chevrolet_speed_mph, ford_speed_mph : float
+        Initial separation speeds, mph (Table 5-9 final values 30 and 40).
+    ford_rear_locked : bool
+        Lock the Ford's rear wheels (the final reconstruction) or let them roll
+        (the first try of chapter V).
+    case : BroadsideCase, optional
+        Defaults to :func:`masslib.examples.broadside`.
+
+    Returns
+    -------
+    Panel
+        Controls ``chevrolet_speed_mph``, ``ford_speed_mph``, ``ford_rear_locked``.
+    """
+    case = case or broadside()
+    controls = {
+        "chevrolet_speed_mph": widgets.FloatSlider(value=chevrolet_speed_mph, min=15.0, max=50.0,
+                                                   step=0.5, description="Chevrolet (mph)",
+                                                   continuous_update=False,
+                                                   style={"description_width": "initial"}),
+        "ford_speed_mph": widgets.FloatSlider(value=ford_speed_mph, min=20.0, max=55.0, step=0.5,
+                                              description="Ford (mph)", continuous_update=False,
+                                              style={"description_width": "initial"}),
+        "ford_rear_locked": widgets.Checkbox(value=ford_rear_locked,
+                                             description="Ford rear wheels locked"),
+    }
+    return Panel(controls, lambda fig, **v: _draw(fig, case, **v), figsize=(10.0, 6.0))
