@@ -30,6 +30,8 @@ FIXTURES = ROOT / "tests" / "fixtures" / "grading"
 FIXTURE_NAMES = sorted(p.stem for p in FIXTURES.glob("*.json"))
 # short limits keep the runaway fixtures quick; every solution runs far inside them
 TIMEOUT_S, CELL_TIMEOUT_S = 8.0, 2.0
+# The CLI guards all of masslib; here only files no other developer edits while tests run.
+GUARD = [ROOT / "masslib" / "grading", SOLUTIONS]
 
 
 def _fixture(name):
@@ -82,7 +84,7 @@ def graded(tmp_path_factory):
                                                                 encoding="utf-8")
     (subs / "multi.ipynb").write_text(_multi_notebook(), encoding="utf-8")
     out = tmp_path_factory.mktemp("out")
-    book = grader.grade(subs, timeout_s=TIMEOUT_S, cell_timeout_s=CELL_TIMEOUT_S)
+    book = grader.grade(subs, timeout_s=TIMEOUT_S, cell_timeout_s=CELL_TIMEOUT_S, guard_dirs=GUARD)
     fb = grader.write(book, out / "gradebook.csv")
     rows = list(csv.DictReader(io.StringIO((out / "gradebook.csv").read_text(encoding="utf-8"))))
     return {"book": book, "rows": {r["student"]: r for r in rows}, "feedback": fb,
@@ -174,12 +176,32 @@ def test_rerun_gives_identical_gradebook_and_feedback(tmp_path):
                                             encoding="utf-8")
     outs = []
     for k in range(2):
-        book = grader.grade(subs, timeout_s=TIMEOUT_S, cell_timeout_s=CELL_TIMEOUT_S)
+        book = grader.grade(subs, timeout_s=TIMEOUT_S, cell_timeout_s=CELL_TIMEOUT_S,
+                            guard_dirs=GUARD)
         fb = grader.write(book, tmp_path / f"run{k}" / "gb.csv")
         outs.append(((tmp_path / f"run{k}" / "gb.csv").read_bytes(),
                      {p.name: p.read_bytes() for p in fb.glob("*.txt")}))
     assert outs[0] == outs[1]
     assert b"alice,0,0,0,0,0,0,0,0,0,0,0,4,4" in outs[0][0]
+
+
+def test_a_submission_writing_to_guarded_files_stops_the_run(tmp_path):
+    sols = tmp_path / "solutions"
+    (sols / "tests").mkdir(parents=True)
+    for p in SOLUTIONS.glob("ex12_*.ipynb"):
+        (sols / p.name).write_bytes(p.read_bytes())
+    for p in (SOLUTIONS / "tests").glob("test_ex12_*.py"):
+        (sols / "tests" / p.name).write_bytes(p.read_bytes())
+    target = sols / "tests" / "test_ex12_weight_mass.py"
+    nb = notebook.read(SOLUTIONS / "ex12_weight_mass.ipynb")
+    nb.cells.append(nbformat.v4.new_code_cell(
+        f"open({str(target)!r}, 'a').write('\\n# changed by a submission\\n')"))
+    subs = tmp_path / "subs"
+    subs.mkdir()
+    (subs / "eve__ex12.ipynb").write_text(nbformat.writes(nb), encoding="utf-8")
+    with pytest.raises(RuntimeError, match="changed on disk"):
+        grader.grade(subs, solutions_dir=sols, timeout_s=TIMEOUT_S, cell_timeout_s=CELL_TIMEOUT_S,
+                     guard_dirs=[sols])
 
 
 def test_submission_naming(tmp_path):
@@ -373,3 +395,73 @@ def test_to_plain_never_keeps_foreign_objects():
 def test_part_rejects_unknown_kind():
     with pytest.raises(ValueError):
         Part("x01a", "x", "x", "", lambda d: 1.0, kind="matrix")
+
+
+# ------------------------------------------------------------- the bundle
+
+@pytest.fixture(scope="module")
+def bundle_zip(tmp_path_factory):
+    from masslib.grading.bundle import write_bundle
+
+    out = tmp_path_factory.mktemp("bundle") / "course-student.zip"
+    write_bundle(out)
+    return out
+
+
+def test_bundle_holds_lessons_exercises_and_library_only(bundle_zip):
+    with zipfile.ZipFile(bundle_zip) as zf:
+        names = [n.split("/", 1)[1] for n in zf.namelist()]
+    assert all(n.startswith(("course/", "exercises/", "masslib/")) or n in
+               ("pyproject.toml", "README.md") for n in names)
+    for p in sorted((ROOT / "course" / "lessons").glob("*.ipynb")):
+        assert f"course/lessons/{p.name}" in names
+    for p in sorted(EXERCISES.glob("ex*.ipynb")):
+        assert f"exercises/{p.name}" in names
+    assert "masslib/grading/checks.py" in names and "masslib/units.py" in names
+    assert not [n for n in names if n.startswith(("solutions", "tests")) or "/tests/" in n
+                or n.endswith((".pyc", ".nbi", ".nbc"))]
+
+
+def test_bundle_contains_no_solution_or_hidden_test_text(bundle_zip):
+    from masslib.grading.bundle import find_leaks
+
+    with zipfile.ZipFile(bundle_zip) as zf:
+        files = {n: zf.read(n) for n in zf.namelist()}
+    assert find_leaks(files) == []
+    blob = b"\n".join(files.values()).decode("utf-8", "replace")
+    for path in sorted((SOLUTIONS / "tests").glob("test_*.py")):
+        for line in path.read_text(encoding="utf-8").splitlines():
+            if line.startswith("def test_") or "expect_part(submission" in line:
+                assert line.strip() not in blob, line
+    for src in build.solution_notebooks(SOLUTIONS):
+        for cell in notebook.read(src).cells:
+            for region in build.solution_regions(cell.source):
+                assert region not in blob, (src.name, region[:60])
+
+
+def test_leak_scan_catches_planted_material():
+    from masslib.grading.bundle import find_leaks
+
+    region = build.solution_regions(
+        notebook.read(SOLUTIONS / "ex12_weight_mass.ipynb").cells[3].source)[0]
+    planted = {"a.ipynb": f"{build.BEGIN}\n".encode(), "b.py": region.encode(),
+               "c.md": b'expect_part(submission, "ex12a")', "d.md": b"fine"}
+    assert sorted({n for n, _ in find_leaks(planted)}) == ["a.ipynb", "b.py", "c.md"]
+
+
+def test_self_check_works_from_the_unpacked_bundle_alone(bundle_zip, tmp_path):
+    import subprocess
+    import sys
+
+    with zipfile.ZipFile(bundle_zip) as zf:
+        zf.extractall(tmp_path)
+    top = tmp_path / "mass-workbook"
+    code = ("import sys; sys.path.insert(0, sys.argv[1]); import masslib; "
+            "assert masslib.__file__.startswith(sys.argv[1]), masslib.__file__; "
+            "from masslib.grading import check; check('ex12a', 4260 / 386.4); "
+            "check('ex12a', 4260 / 32.2)")
+    out = subprocess.run([sys.executable, "-I", "-c", code, str(top)], capture_output=True,
+                         text=True, cwd=tmp_path, timeout=120)
+    assert out.returncode == 0, out.stderr
+    lines = out.stdout.splitlines()
+    assert lines[0].startswith("✔ ex12a: correct") and "slugs" in lines[1]

@@ -106,6 +106,17 @@ def load_references(solutions_dir=DEFAULT_SOLUTIONS) -> dict:
     return refs
 
 
+def fingerprint(dirs) -> tuple:
+    """(path, size, mtime) of every file under ``dirs``: detects a submission writing to them."""
+    out = []
+    for d in dirs:
+        for p in sorted(Path(d).rglob("*")):
+            if p.is_file() and "__pycache__" not in p.parts:
+                st = p.stat()
+                out.append((str(p), st.st_size, st.st_mtime_ns))
+    return tuple(out)
+
+
 def _safe(name: str) -> str:
     return re.sub(r"[^A-Za-z0-9._-]", "_", name).strip("._") or "student"
 
@@ -293,18 +304,41 @@ class Gradebook:
 
 
 def grade(submissions_dir, *, solutions_dir=DEFAULT_SOLUTIONS, timeout_s: float = 60.0,
-          cell_timeout_s: float = 10.0, mem_mb: int = 1024, workers: int = 2) -> Gradebook:
-    """Grade every notebook in ``submissions_dir``; see the module docstring."""
+          cell_timeout_s: float = 10.0, mem_mb: int = 1024, workers: int = 2,
+          guard_dirs=None) -> Gradebook:
+    """Grade every notebook in ``submissions_dir``; see the module docstring.
+
+    ``guard_dirs`` (default: the masslib package and ``solutions_dir``) are
+    fingerprinted before and after each submission runs; if a submission
+    changed them the run stops with RuntimeError, since the hidden tests
+    import masslib from disk.
+    """
     refs = load_references(solutions_dir)
     books = [inspect(s, p, refs) for s, p in discover(submissions_dir)]
+
+    guarded = [ROOT / "masslib", Path(solutions_dir)] if guard_dirs is None else list(guard_dirs)
+    before = fingerprint(guarded)
+    suspects = []
 
     def execute(book):
         if book.unreadable or not book.exercises or all(e in book.problems for e in book.exercises):
             return None
-        return run_job(_job(book, refs, cell_timeout_s), timeout_s=timeout_s, mem_mb=mem_mb)
+        run = run_job(_job(book, refs, cell_timeout_s), timeout_s=timeout_s, mem_mb=mem_mb)
+        if not suspects:
+            now = fingerprint(guarded)
+            if now != before:
+                changed = sorted(set(now) ^ set(before))
+                suspects.append((str(book.path), changed[0][0] if changed else "?"))
+        return run
 
     with ThreadPoolExecutor(max_workers=max(1, workers)) as pool:
         runs = list(pool.map(execute, books))
+    if suspects:
+        raise RuntimeError(
+            "masslib or solutions/ changed on disk while submissions ran; the hidden tests can "
+            f"no longer be trusted. {suspects[0][1]} changed; first noticed after "
+            f"{suspects[0][0]} (or the notebook running beside it). Restore the files "
+            "(git status) and grade again.")
 
     records, notes = {}, {}
     for book, run in zip(books, runs):

@@ -5,13 +5,13 @@ A hidden test file lives beside the instructor notebooks,
 
     from masslib.grading.hidden import points, expect_part
 
-    EXERCISE = "ex05"
+    EXERCISE = "ex99"
     PROBES = {"slip_angle": [(600.0, 30.0, 0.1)]}   # optional: calls of trainee functions
 
     @points(2)
     def test_slip_angle(submission):
         '''slip angle of the given wheel'''
-        expect_part(submission, "ex05a")
+        expect_part(submission, "ex99a")
 
 The grader runs every hidden test file in **one** pytest session, in a
 fresh process that imports masslib anew (so nothing a notebook did to the
