@@ -149,9 +149,17 @@ def test_skid_longer_than_the_record_is_reported():
     slick = phys.Surface("test", "μ = 0.5 (synthetic)", mu_base=0.5)
     u = LoggerUnit(seed=2)
     img = u.field_test(SkidRun(slick, 60.5, seed=3, peak_factor=1.0))
-    assert u.truth.stop_time_s > 5.0
+    assert u.truth.stop_time_s == pytest.approx(88.73 / (0.5 * 32.2) + 0.06, abs=0.05)
     assert any("outlasted" in w for w in u.warnings)
     assert any("outlasted" in w for w in accel_ram.parse_ram_image(img).warnings)
+
+
+def test_power_off_before_td_loses_the_test(tested_unit):
+    u = LoggerUnit(seed=12)
+    img = u.field_test(SkidRun(SITE_ONE, 30.5, seed=1))
+    u.power_off()
+    assert u.ram_image() != img and not u.calibrated
+    assert u.display == "8000FB"  # the reset cells are back, the data is not
 
 
 def test_seeded_runs_are_reproducible():

@@ -287,7 +287,9 @@ def simulate_skid(run: SkidRun, *, t_end_s: float = 5.0) -> SkidTruth:
 
     Returns the ground truth on a 0.5 ms grid from −``run.cruise_s`` to
     ``t_end_s``, including the fifth-wheel pulse times (bounce losses
-    applied) as ``pulse_times_s``.
+    applied) as ``pulse_times_s``.  If the car is still moving at
+    ``t_end_s``, ``stop_time_s`` and ``stopping_distance_ft`` are found by
+    sliding on beyond the grid.
     """
     rng = np.random.default_rng(run.seed)
     dt = FINE_DT_S
@@ -329,6 +331,17 @@ def simulate_skid(run: SkidRun, *, t_end_s: float = 5.0) -> SkidTruth:
     sensed = a + vib
     stop_idx = int(np.searchsorted(t, min(stop_time, t[-1])))
     stopping = float(x[min(stop_idx, x.size - 1)]) if math.isfinite(stop_time) else float(x[-1])
+    if not math.isfinite(stop_time):
+        # Beyond the simulated window: slide on (past the build-up) to rest,
+        # for the truth only.
+        ti, vi, xi = float(t[-1]), float(v[-1]), float(x[-1])
+        while vi > 0.0 and ti < 120.0:
+            dv = run.surface.mu(vi / FT_S_PER_MPH) * g * dt
+            step = dt if vi > dv else dt * vi / dv
+            xi += 0.5 * vi * step if vi <= dv else (vi - 0.5 * dv) * dt
+            vi = max(vi - dv, 0.0)
+            ti += step
+        stop_time, stopping = ti, xi
     lock = float(np.interp(run.build_up_s, t, x))
     # Fifth-wheel pulses: a magnet passes every FT_PER_PULSE of travel.
     phase = rng.uniform(0.0, 1.0)

@@ -20,6 +20,8 @@ Keys (:meth:`LoggerUnit.press`)
     ``"DG"``           display every 10th sample in percent of one g
     ``"RESET"``        the hardware reset button
 
+:meth:`LoggerUnit.power_off` loses RAM (switching off before TD loses the test).
+
 The display string is four address digits plus two data digits, e.g.
 ``"8000FB"`` after reset; ``Err`` and ``--`` appear as the real unit would
 show them (course-defined glyphs).  :attr:`LoggerUnit.display_log` keeps
@@ -27,7 +29,6 @@ every display the last routine produced (EX speeds, DG percentages).
 """
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -273,7 +274,7 @@ class LoggerUnit:
         if not self.calibrated:
             self.warnings.append("EX: recorded without a CAL since power-on; 8001h/8002h hold "
                                  "whatever was in RAM")
-        if not math.isfinite(truth.stop_time_s) or truth.stop_time_s > ts[-1]:
+        if truth.stop_time_s > ts[-1]:
             self.warnings.append(
                 f"EX: the skid outlasted the {N_SAMPLES * SAMPLE_INTERVAL_S:g} s record; "
                 "the car was still moving at the last sample")
@@ -324,6 +325,17 @@ class LoggerUnit:
             log.append(f"{addr:04X}{digits}")
         self.display_log = log
         self._show(log[-1])
+
+    def power_off(self) -> None:
+        """Switch off and on again: RAM is lost (random contents), then RESET.
+
+        A test not dumped to tape before this is gone (devices.md §5.8).
+        """
+        self.ram = bytearray(self.rng.integers(0, 256, RAM_SIZE, dtype=np.uint8).tobytes())
+        self.calibrated = False
+        self.truth = None
+        self.warnings = []
+        self.reset()
 
     # ----------------------------------------------------------- convenience
     def field_test(self, run: SkidRun, *, calibrate: bool = True) -> bytes:
