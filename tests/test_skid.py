@@ -269,3 +269,14 @@ def test_site_estimate_panel_reacts():
     p.set(skid_length_ft=240.0)
     assert p.png() != before and "EXTRAPOLATED" in p.readout.value
     assert "EXTRAPOLATED" not in text
+
+
+def test_record_without_valid_one_g_still_recalibrates():
+    img = bytearray(field_test(SITE_TWO, 35.5, 3.0, 8)[0])
+    img[2] = 0x05  # one g below zero g (e.g. EX run without CAL)
+    a = skid.analyze_ram_image(bytes(img))
+    assert a.mu_t_initial is None and a.onset_speed_initial_mph is None
+    assert any("one g" in w for w in a.warnings)
+    assert 35.0 <= a.onset_speed_mph.low <= a.onset_speed_mph.high <= 35.99
+    with pytest.raises(InputError, match="recorded_speed_mph"):
+        skid.analyze_ram_image(bytes(img), recorded_speed_mph=0)
