@@ -1,0 +1,165 @@
+"""Lesson 10 panel: pre-crash analysis with the final time as an iteration parameter.
+
+The broadside case had no braking before impact, so this module defines a
+**synthetic** pre-impact skid for teaching: the Chevrolet locks all four
+wheels :data:`SYNTHETIC_SKID_FT` ft before its impact position, on the
+case's asphalt (μ 0.75, C_μ −0.0002 s/in), heading straight at 90°.  A
+pre-crash TRAJECT run (:func:`masslib.trajectory.simulate` with
+``t_end_s``) must end *at* the impact position *with* the CRASH impact
+speed (Table 5-10: 68.2 mph).  Two unknowns — the initial speed and the
+final time — and two conditions (chapter V, pre-crash analysis).
+
+:func:`run_precrash` runs one trial, :func:`mismatch` measures it and
+:func:`match_impact` finds both unknowns with ``scipy.optimize.root``.
+"""
+from __future__ import annotations
+
+import math
+
+import ipywidgets as widgets
+import numpy as np
+from scipy.optimize import root
+
+from .. import trajectory
+from ..examples import broadside
+from .broadside import COLORS, plot_scene, plot_vehicle
+from .panel import Panel
+
+#: Length of the synthetic pre-impact skid of the Chevrolet, ft (SYNTHETIC, not in the report).
+SYNTHETIC_SKID_FT = 45.0
+#: All four wheels locked during the synthetic skid (RF, LF, RR, LR), %.
+SYNTHETIC_TRACTIVE_EFFORT = (-100.0, -100.0, -100.0, -100.0)
+LABEL = ("synthetic pre-impact skid (the broadside case had none): Chevrolet, all wheels "
+         f"locked for {SYNTHETIC_SKID_FT:g} ft before its impact position")
+
+
+def impact_position_ft(case):
+    """The Chevrolet's c.g. at impact: its separation position on the reconstructed scene, ft."""
+    return case.scene.separation_ft[0]
+
+
+def start_position_ft(case, skid_ft=SYNTHETIC_SKID_FT):
+    """Where the synthetic skid starts: ``skid_ft`` behind the impact position along 90°, ft."""
+    x, y = impact_position_ft(case)
+    th = math.radians(case.scene.heading_deg[0])
+    return (x - skid_ft * math.cos(th), y - skid_ft * math.sin(th))
+
+
+def run_precrash(case, speed_mph, t_end_s, *, skid_ft=SYNTHETIC_SKID_FT, dt_s=0.01):
+    """One pre-crash TRAJECT trial from the skid start, stopped at ``t_end_s``."""
+    x, y = start_position_ft(case, skid_ft)
+    return trajectory.simulate(case.chevrolet, speed_mph=speed_mph,
+                               heading_deg=case.scene.heading_deg[0], x_ft=x, y_ft=y,
+                               tractive_effort_pct=SYNTHETIC_TRACTIVE_EFFORT,
+                               mu=case.mu_asphalt, c_mu=case.c_mu, t_end_s=t_end_s, dt_s=dt_s)
+
+
+def mismatch(case, traj, target_speed_mph):
+    """(position error, speed error) of a trial at its final time.
+
+    Position error, ft: signed distance of the final c.g. from the impact
+    position along the direction of travel (negative = short of it).
+    Speed error, mph: final speed minus the CRASH impact speed.
+    """
+    xi, yi = impact_position_ft(case)
+    th = math.radians(case.scene.heading_deg[0])
+    x, y = traj.x_ft[-1], traj.y_ft[-1]
+    along = (x - xi) * math.cos(th) + (y - yi) * math.sin(th)
+    return float(along), float(traj.final_speed_mph - target_speed_mph)
+
+
+def match_impact(case, target_speed_mph, *, skid_ft=SYNTHETIC_SKID_FT, guess=(75.0, 0.4)):
+    """Initial speed (mph) and final time (s) that end at the impact point at the target speed.
+
+    Solves the two mismatch conditions with ``scipy.optimize.root``.
+
+    Returns
+    -------
+    (speed_mph, t_end_s, Trajectory)
+    """
+    def f(p):
+        tr = run_precrash(case, p[0], p[1], skid_ft=skid_ft)
+        return mismatch(case, tr, target_speed_mph)
+
+    sol = root(f, np.asarray(guess, float))
+    if not sol.success:
+        raise RuntimeError(f"pre-crash match did not converge: {sol.message}")
+    v0, t_end = (float(v) for v in sol.x)
+    return v0, t_end, run_precrash(case, v0, t_end, skid_ft=skid_ft)
+
+
+class PrecrashPanel(Panel):
+    """Initial-speed and final-time sliders; ``last`` is the last Trajectory."""
+
+    def __init__(self, case, target_speed_mph, controls):
+        self.case = case
+        self.target_speed_mph = target_speed_mph
+        self.last = None
+        self.errors = None
+        super().__init__(controls, self._draw_trial, figsize=(10.0, 4.3))
+
+    def _draw_trial(self, fig, speed_mph, t_end_s):
+        case, target = self.case, self.target_speed_mph
+        tr = run_precrash(case, speed_mph, t_end_s)
+        self.last = tr
+        dpos, dv = mismatch(case, tr, target)
+        self.errors = (dpos, dv)
+        dist = np.concatenate([[0.0], np.cumsum(np.hypot(np.diff(tr.x_ft), np.diff(tr.y_ft)))])
+        ax1 = fig.add_subplot(1, 2, 1)
+        ax1.plot(dist, tr.speed_mph, color=COLORS[0], label="trial: speed along the skid")
+        ax1.plot([dist[-1]], [tr.speed_mph[-1]], "o", color=COLORS[0],
+                 label=f"trial at t = {t_end_s:.3f} s")
+        ax1.plot([SYNTHETIC_SKID_FT], [target], "*", ms=14, color="k",
+                 label=f"target: impact point, {target:.1f} mph (CRASH)")
+        ax1.axvline(SYNTHETIC_SKID_FT, color="0.5", ls=":", lw=1)
+        ax1.set_xlim(0.0, 1.5 * SYNTHETIC_SKID_FT)
+        ax1.set_ylim(40.0, 100.0)
+        ax1.set_xlabel("distance from the start of the skid (ft)")
+        ax1.set_ylabel("c.g. speed (mph)")
+        ax1.set_title("Distance–velocity: trial against target (synthetic skid)", fontsize=9)
+        ax1.grid(alpha=0.3)
+        ax1.legend(fontsize=7, loc="lower left")
+        ax2 = fig.add_subplot(1, 2, 2)
+        plot_scene(ax2, case, rest=False, separation=False, legend=False)
+        fx, fy = case.scene.separation_ft[1]
+        plot_vehicle(ax2, case.ford, fx, fy, case.scene.heading_deg[1], color=COLORS[1], lw=1.0)
+        xi, yi = impact_position_ft(case)
+        plot_vehicle(ax2, case.chevrolet, xi, yi, case.scene.heading_deg[0], color="k", lw=1.0,
+                     ls=":")
+        ax2.plot(tr.x_ft, tr.y_ft, color=COLORS[0], lw=2)
+        plot_vehicle(ax2, case.chevrolet, tr.x_ft[-1], tr.y_ft[-1], tr.heading_deg[-1],
+                     color=COLORS[0], lw=1.5)
+        x0, y0 = start_position_ft(case)
+        ax2.plot([x0], [y0], "s", color=COLORS[0], ms=5)
+        ax2.set_xlim(-35.0, 35.0)
+        ax2.set_ylim(y0 - 15.0, yi + 25.0)
+        ax2.set_title("Plan view (reconstructed scene + synthetic skid)\n"
+                      "blue: trial end; dotted: Chevrolet at impact; red: Ford at impact", fontsize=9)
+        fig.subplots_adjust(left=0.08, right=0.97, wspace=0.3, bottom=0.13, top=0.88)
+        where = "short of" if dpos < 0 else "past"
+        ok = abs(dpos) < 0.5 and abs(dv) < 0.5
+        verdict = ("<b style='color:#060'>match</b>" if ok else
+                   "<b style='color:#a60'>no match yet</b>")
+        return (f"At t = {t_end_s:.3f} s the Chevrolet is {abs(dpos):.2f} ft {where} the impact "
+                f"position, at {tr.final_speed_mph:.2f} mph (CRASH impact speed "
+                f"{target:.2f} mph, error {dv:+.2f} mph): {verdict}.")
+
+
+def build_precrash_panel(*, speed_mph=75.0, t_end_s=0.40) -> PrecrashPanel:
+    """Sliders for the initial speed (mph) and the final integration time (s).
+
+    The target is the CRASH impact speed of the broadside case (68.2 mph,
+    Table 5-10) at the Chevrolet's impact position; the skid is synthetic.
+    """
+    case = broadside()
+    target = case.crash().impact_speed_mph[0]
+    style = dict(continuous_update=False, style={"description_width": "170px"},
+                 layout=widgets.Layout(width="520px"))
+    controls = {
+        "speed_mph": widgets.FloatSlider(value=speed_mph, min=60.0, max=90.0, step=0.1,
+                                         description="initial speed (mph)", **style),
+        "t_end_s": widgets.FloatSlider(value=t_end_s, min=0.1, max=1.0, step=0.005,
+                                       readout_format=".3f",
+                                       description="final time (s)", **style),
+    }
+    return PrecrashPanel(case, target, controls)
