@@ -19,6 +19,22 @@ The laboratory half of the report's skid-test system, finished.
 
 Speeds are in mph and distances in ft at the edges; the integration runs in
 ft/s with g = 32.2 ft/s² (:data:`masslib.units.G_FT_S2`).
+
+How good the answers are (measured on the synthetic emulator)
+--------------------------------------------------------------
+* The fifth-wheel band is 1 mph wide, so the best point estimate of the
+  speed at the brake signal, :attr:`SkidAnalysis.single_speed_mph`
+  (display + 0.495), is within 0.5 mph of the truth whenever the truth lies
+  in the band.  Counting whole pulses in a 1 s window can put the truth up
+  to one pulse (0.097 mph) outside the band, hence up to ~0.6 mph off.
+* The recalibration scales the whole record, so the stopping distance
+  carries the same relative error as the speed plus about 1 % from the
+  beam, noise and quantization: within 2 % at the report's 40–45 mph, up to
+  ~4 % at 15 mph (0.5 mph is 3 % of 15 mph).
+* Lightly damped beams (Table 6-1 undamped, A) ring hard when the car stops;
+  with only 0.2 V (10 counts) below zero g the ADC clips at 00h and the
+  integral suffers.  The report used the highest damping (C), as the
+  scripted sessions do.
 """
 from __future__ import annotations
 
