@@ -259,6 +259,17 @@ def test_record_fields_follow_fig_6_12():
     assert rec.t_s[-1] == pytest.approx(4.995)
 
 
+def test_reader_tolerates_up_counts_and_bcd_only_speed():
+    img = bytearray(sample_image(6))
+    direct = accel_ram.parse_ram_image(bytes(img))
+    img[1004:3004] = direct.wheel_pulses.astype("<u2").tobytes()  # counts stored going up
+    img[3006:3008] = b"\x00\x00"  # only the BCD speed field filled in
+    rec = accel_ram.parse_ram_image(bytes(img))
+    assert np.array_equal(rec.wheel_pulses, direct.wheel_pulses)
+    assert rec.speed_mph == 40
+    assert any("going up" in w for w in rec.warnings)
+
+
 def test_reader_faults_each_their_own_error():
     img = sample_image(3)
     with pytest.raises(tape.NoStartFlagError):

@@ -130,7 +130,8 @@ class SkidTestRecord:
     wheel_pulses : numpy.ndarray of int
         Pulses since the brake signal, ``(-raw) & FFFFh``.
     speed_mph : int
-        Fifth-wheel speed displayed at the brake signal (truncated, mph).
+        Fifth-wheel speed displayed at the brake signal (truncated, mph): the
+        binary field 8BBEh, or the BCD field 8BBCh if the binary one is zero.
     warnings : tuple of str
         What the reader noticed but could live with (skipped bytes, extra
         bytes, saturation, a skid outlasting the record, bad BCD).
@@ -214,13 +215,21 @@ def parse_ram_image(data: bytes, *, source: str = "tape") -> SkidTestRecord:
     accel = np.frombuffer(img, dtype=np.uint8, count=N_SAMPLES, offset=OFF_ACCEL).copy()
     raw = np.frombuffer(img, dtype="<u2", count=N_SAMPLES, offset=OFF_WHEEL).astype(np.uint16)
     pulses = (-raw.astype(np.int64)) & 0xFFFF
+    up = raw.astype(np.int64)
+    if np.any(np.diff(pulses) < 0) and np.all(np.diff(up) >= 0) and up[-1] > up[0]:
+        pulses = up - up[0]
+        warnings.append("fifth-wheel cells hold counts going up, not the 8253's down-counter "
+                        "values; read them as pulse counts")
     speed_hex = int.from_bytes(img[OFF_SPEED_HEX:OFF_SPEED_HEX + 2], "little")
     speed_bcd = bcd_decode(int.from_bytes(img[OFF_SPEED_BCD:OFF_SPEED_BCD + 2], "little"))
+    speed = speed_hex
     if speed_bcd is None:
         warnings.append("speed field 8BBCh is not valid BCD; using the binary field 8BBEh")
     elif speed_bcd != speed_hex:
+        if speed_hex == 0:
+            speed = speed_bcd
         warnings.append(f"speed fields disagree (BCD {speed_bcd}, binary {speed_hex} mph); "
-                        "using the binary field")
+                        f"using {'the BCD' if speed_hex == 0 else 'the binary'} field")
     if one_g <= zero_g:
         warnings.append(f"one g ({one_g:02X}h) is not above zero g ({zero_g:02X}h): "
                         "μ cannot be computed without a recalibration")
@@ -233,5 +242,5 @@ def parse_ram_image(data: bytes, *, source: str = "tape") -> SkidTestRecord:
         warnings.append("fifth wheel still turning in the last 100 ms: the skid outlasted "
                         "the 5 s record")
     return SkidTestRecord(zero_g=zero_g, one_g=one_g, accel=accel, wheel_raw=raw,
-                          wheel_pulses=pulses, speed_mph=speed_hex,
+                          wheel_pulses=pulses, speed_mph=speed,
                           warnings=tuple(warnings), source=source)
