@@ -280,3 +280,20 @@ def test_record_without_valid_one_g_still_recalibrates():
     assert 35.0 <= a.onset_speed_mph.low <= a.onset_speed_mph.high <= 35.99
     with pytest.raises(InputError, match="recorded_speed_mph"):
         skid.analyze_ram_image(bytes(img), recorded_speed_mph=0)
+
+
+def test_keypad_panel_presses_keys():
+    from masslib.interactive.skid import keypad_panel
+    p = keypad_panel(seed=3)
+    blank = p.png()
+    assert p.unit.display == "8000FB"
+    p.buttons["CAL"].click()
+    assert p.unit.display.startswith("8002") and p.png() != blank
+    p.controls["site"].value = "one"
+    p.controls["speed_mph"].value = 30.5
+    p.buttons["EX"].click()
+    assert p.unit.display_log[-1] == "   030" and p.unit.truth.surface.name == "site one"
+    for k in "8001":
+        p.buttons[k].click()
+    assert p.unit.display == f"8001{p.unit.read(0x8001):02X}"
+    assert "8001" in p.log.value

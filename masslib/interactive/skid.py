@@ -5,9 +5,12 @@
   when the integral lands inside the fifth-wheel band (Tables 6-2/6-3).
 * :func:`site_estimate_panel`: the Fig. 6-33 construction on a site curve:
   set a skid length and an impact speed, read the speed at skid onset.
+* :func:`keypad_panel`: the field unit's keypad and seven-segment display.
 
-Both return a :class:`masslib.interactive.panel.Panel` (``.controls``,
-``.figure``, ``.set(...)``, ``.png()``).
+The first two return a :class:`masslib.interactive.panel.Panel`
+(``.controls``, ``.figure``, ``.set(...)``, ``.png()``); the keypad returns a
+:class:`KeypadPanel` (``.buttons``, ``.controls``, ``.figure``, ``.press()``,
+``.png()``).
 """
 from __future__ import annotations
 
@@ -122,3 +125,125 @@ def site_estimate_panel(session=None) -> Panel:
         return est.text()
 
     return Panel(controls, draw, figsize=(7.0, 4.5))
+
+
+# ------------------------------------------------------------------ keypad
+#: Segment end points (x0, y0, x1, y1) on a 1 × 2 digit cell: a … g.
+_SEGMENT_LINES = {
+    0: (0.1, 2.0, 0.9, 2.0), 1: (0.9, 2.0, 0.9, 1.0), 2: (0.9, 1.0, 0.9, 0.0),
+    3: (0.1, 0.0, 0.9, 0.0), 4: (0.1, 0.0, 0.1, 1.0), 5: (0.1, 1.0, 0.1, 2.0),
+    6: (0.1, 1.0, 0.9, 1.0),
+}
+
+
+def draw_segments(ax, segments, *, lit="red", dark="#3a0000"):
+    """Draw six seven-segment digits (bit 0 = a … bit 6 = g) on ``ax``."""
+    ax.set_facecolor("black")
+    for i, pattern in enumerate(segments):
+        x0 = i * 1.3 + (0.4 if i >= 4 else 0.0)  # a gap between address and data
+        for bit, (xa, ya, xb, yb) in _SEGMENT_LINES.items():
+            on = pattern >> bit & 1
+            ax.plot([x0 + xa, x0 + xb], [ya, yb], color=lit if on else dark, lw=6,
+                    solid_capstyle="round")
+    ax.set_xlim(-0.4, 6 * 1.3 + 0.4)
+    ax.set_ylim(-0.4, 2.4)
+    ax.set_aspect("equal")
+    ax.set_xticks([])
+    ax.set_yticks([])
+
+
+class KeypadPanel:
+    """The field unit's keypad and six-digit display as widgets.
+
+    Buttons for 0–F, CAL, EX, TD, DG, EM, SM and RESET press the keys of a
+    :class:`~masslib.devices.accelerometer.LoggerUnit`; before EX the panel
+    loads a run on the chosen site at the chosen speed (synthetic).  The
+    display is drawn from the unit's raw seven-segment patterns.
+
+    Attributes
+    ----------
+    unit : LoggerUnit
+    buttons : dict of str → ipywidgets.Button
+    controls : dict with ``site`` (Dropdown) and ``speed_mph`` (FloatSlider)
+    figure : matplotlib.figure.Figure
+    image, log : ipywidgets.Image, ipywidgets.HTML
+    widget : ipywidgets.VBox
+    """
+
+    KEYS = ("C D E F CAL", "8 9 A B EX", "4 5 6 7 TD", "0 1 2 3 DG", "EM SM RESET")
+
+    def __init__(self, unit=None, *, seed: int = 1):
+        from matplotlib.backends.backend_agg import FigureCanvasAgg
+        from matplotlib.figure import Figure
+
+        from ..devices.accelerometer import LoggerUnit
+        from ..devices.accel_physics import SITES
+
+        self.unit = unit or LoggerUnit(seed=seed)
+        self._sites = SITES
+        self.controls = {
+            "site": widgets.Dropdown(options=[("site one (coarse)", "one"),
+                                              ("site two (polished)", "two")],
+                                     value="two", description="site"),
+            "speed_mph": widgets.FloatSlider(value=40.5, min=10.0, max=60.0, step=0.05,
+                                             description="speed (mph)"),
+        }
+        self.buttons = {}
+        rows = []
+        for row in self.KEYS:
+            items = []
+            for key in row.split():
+                b = widgets.Button(description=key, layout=widgets.Layout(width="64px"))
+                b.on_click(lambda _b, k=key: self.press(k))
+                self.buttons[key] = b
+                items.append(b)
+            rows.append(widgets.HBox(items))
+        self.figure = Figure(figsize=(4.8, 1.4), dpi=80)
+        FigureCanvasAgg(self.figure)
+        self.image = widgets.Image(format="png")
+        self.log = widgets.HTML()
+        self.renders = 0
+        self.widget = widgets.VBox([self.image, widgets.VBox(rows),
+                                    widgets.VBox(list(self.controls.values())), self.log])
+        self._render()
+
+    def press(self, key: str) -> str:
+        """Press ``key``; EX first loads a run from the controls."""
+        from ..devices.accel_physics import SkidRun
+
+        if key == "EX":
+            site = self._sites[self.controls["site"].value]
+            self.unit.load_run(SkidRun(site, self.controls["speed_mph"].value,
+                                       seed=self.renders + 1))
+        shown = self.unit.press(key)
+        self._render()
+        return shown
+
+    def _render(self):
+        import io
+
+        self.figure.clear()
+        ax = self.figure.add_axes([0, 0, 1, 1])
+        draw_segments(ax, self.unit.display_segments)
+        buf = io.BytesIO()
+        self.figure.savefig(buf, format="png", facecolor="black")
+        self.image.value = buf.getvalue()
+        recent = " ".join(self.unit.display_log[-12:])
+        warn = "<br>".join(self.unit.warnings)
+        self.log.value = (f"<tt>display: {self.unit.display}</tt><br>"
+                          f"<tt>last routine: {recent}</tt>"
+                          + (f"<br><b>{warn}</b>" if warn else ""))
+        self.renders += 1
+
+    def png(self) -> bytes:
+        return bytes(self.image.value)
+
+    def _ipython_display_(self):
+        from IPython.display import display
+
+        display(self.widget)
+
+
+def keypad_panel(unit=None, *, seed: int = 1) -> KeypadPanel:
+    """The logger's keypad and display, ready to press (synthetic data)."""
+    return KeypadPanel(unit, seed=seed)
