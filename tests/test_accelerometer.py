@@ -241,3 +241,43 @@ def test_bad_run_parameters():
         SkidRun(SITE_ONE, 120.0)
     with pytest.raises(InputError, match="damper"):
         LoggerUnit(damper="Z")
+
+
+# --- chips at register level (devices.md §5.3, §5.6) ---------------------------
+
+def test_reset_programs_the_8253_and_8279():
+    u = LoggerUnit(seed=1)
+    c0, c1 = u.pit.counters[0], u.pit.counters[1]
+    assert (c0.mode, c0.reload) == (3, 1280) and u.pit.frequency_hz(0) == 2400  # mark idles
+    assert (c1.mode, c1.reload) == (2, 65536)
+    assert u.kbd.prescaler == 31 and u.kbd.mode == 0  # 3.072 MHz / 31 ≈ 99 kHz
+    assert u.display_segments == tuple(u.kbd.display_ram[:6])
+
+
+def test_pit_tone_divisors_and_latched_reads():
+    u = LoggerUnit(seed=1)
+    for byte in (0x36, 0x00, 0x0A):  # counter 0, mode 3, LSB then MSB: 0A00h = 2560
+        u.write(0xC003 if byte == 0x36 else 0xC000, byte)
+    assert u.pit.frequency_hz(0) == 1200
+    u.pit.counters[1].clock(575)  # 575 fifth-wheel pulses since the reload
+    u.write(0xC003, 0x40)  # latch counter 1
+    u.pit.counters[1].clock(10)  # counting goes on; the latch holds
+    raw = u.read(0xC001) | (u.read(0xC001) << 8)
+    assert (-raw) & 0xFFFF == 575
+
+
+def test_keys_pass_through_the_8279_fifo():
+    u = LoggerUnit(seed=1)
+    u.press("8"), u.press("0"), u.press("0"), u.press("1")
+    assert u.kbd.fifo == [] and u.read(0xE001) & 0x07 == 0
+    for _ in range(9):
+        u.kbd.key(0x05)
+    assert u.read(0xE001) & 0x08 and u.read(0xE001) & 0x20  # full, overrun
+    u.write(0xE001, 0x40)
+    assert u.read(0xE000) == 0x05
+
+
+def test_ex_counts_through_counter_1_and_adc_latch(tested_unit):
+    rec = accel_ram.parse_ram_image(tested_unit.ram_image())
+    assert tested_unit.read(0x4000) == rec.accel[-1]  # the ADC holds the last conversion
+    assert tested_unit.read(0x0123) == 0xFF  # EPROM: no firmware survives

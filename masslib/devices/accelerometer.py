@@ -22,6 +22,12 @@ Keys (:meth:`LoggerUnit.press`)
 
 :meth:`LoggerUnit.power_off` loses RAM (switching off before TD loses the test).
 
+Memory map (Fig. 6-11): RAM 8000h–8FFFh, the ADC at 4000h, the 8253 at
+C000h–C003h and the 8279 at E000h/E001h, modelled at register level in
+:mod:`masslib.devices.accel_chips`: RESET programs them, keys arrive through
+the 8279 FIFO, the display is its display RAM, and EX latches and reads
+counter 1 for every fifth-wheel sample.
+
 The display string is four address digits plus two data digits, e.g.
 ``"8000FB"`` after reset; ``Err`` and ``--`` appear as the real unit would
 show them (course-defined glyphs).  :attr:`LoggerUnit.display_log` keeps
@@ -39,6 +45,7 @@ from .accel_ram import (ADDR_DG_START, ADDR_TAPE_START, ADDR_TAPE_STOP, N_SAMPLE
                         OFF_DIVIDER, OFF_END, OFF_ONE_G, OFF_SPEED_BCD, OFF_SPEED_HEX,
                         OFF_WHEEL, OFF_ZERO_G, RAM_BASE, RAM_SIZE, SAMPLE_INTERVAL_S,
                         START_FLAG, bcd_encode)
+from .accel_chips import KEY_CODES, Kbd8279, Pit8253
 from .accel_physics import (DAMPER_SETTINGS, FT_PER_PULSE, PULSES_PER_S_PER_MPH, SITE_ONE,
                             SITE_TWO, SkidRun, Surface, displayed_speed_mph, wheel_speed_mph)
 
@@ -53,6 +60,10 @@ SEGMENTS = {
     "-": 0x40, " ": 0x00, "R": 0x50,
 }
 HEX_KEYS = "0123456789ABCDEF"
+#: Fig. 6-11 addresses of the peripherals.
+ADDR_ADC = 0x4000
+ADDR_PIT = 0xC000
+ADDR_KBD = 0xE000
 COMMAND_KEYS = ("CAL", "EX", "TD", "DG", "EM", "SM", "RESET")
 
 
@@ -111,21 +122,40 @@ class LoggerUnit:
         self.tape_out: bytes | None = None
         self.calibrated = False
         self.waiting_for_brake = False
+        self.pit = Pit8253()
+        self.kbd = Kbd8279()
+        self.adc_latch = 0
         self.reset()
 
     # ----------------------------------------------------------- memory
     def read(self, addr: int) -> int:
-        """Memory read as the 8085 sees it (unused space reads FFh)."""
+        """Memory read as the 8085 sees it (Fig. 6-11 map).
+
+        RAM 8000h–8FFFh; the ADC at 4000h (the last conversion); the 8253 at
+        C000h–C003h; the 8279 at E000h/E001h; EPROM and unused space read FFh
+        (no firmware survives).  Reading a peripheral has its side effects
+        (a latched count is consumed, a key leaves the FIFO).
+        """
         addr &= 0xFFFF
         if RAM_BASE <= addr < RAM_BASE + RAM_SIZE:
             return self.ram[addr - RAM_BASE]
+        if addr == ADDR_ADC:
+            return self.adc_latch
+        if ADDR_PIT <= addr <= ADDR_PIT + 3:
+            return self.pit.read(addr - ADDR_PIT)
+        if addr in (ADDR_KBD, ADDR_KBD + 1):
+            return self.kbd.read(addr - ADDR_KBD)
         return 0xFF
 
     def write(self, addr: int, value: int) -> None:
-        """Memory write (ignored outside RAM: EPROM and unused space)."""
+        """Memory write: RAM, the 8253 and the 8279; ignored elsewhere (EPROM)."""
         addr &= 0xFFFF
         if RAM_BASE <= addr < RAM_BASE + RAM_SIZE:
             self.ram[addr - RAM_BASE] = value & 0xFF
+        elif ADDR_PIT <= addr <= ADDR_PIT + 3:
+            self.pit.write(addr - ADDR_PIT, value)
+        elif addr in (ADDR_KBD, ADDR_KBD + 1):
+            self.kbd.write(addr - ADDR_KBD, value)
 
     def _poke16(self, addr: int, value: int) -> None:
         self.write(addr, value & 0xFF)
@@ -146,11 +176,14 @@ class LoggerUnit:
 
     @property
     def display_segments(self) -> tuple:
-        """Raw seven-segment patterns of the six digits."""
-        return tuple(SEGMENTS.get(c, 0) for c in self._display.upper())
+        """Raw seven-segment patterns of the six digits (the 8279 display RAM)."""
+        return tuple(self.kbd.display_ram[:6])
 
     def _show(self, text: str) -> None:
         self._display = text.upper().ljust(6)[:6]
+        self.write(ADDR_KBD + 1, 0x90)  # write display RAM from digit 0, auto-increment
+        for c in self._display:
+            self.write(ADDR_KBD, SEGMENTS.get(c, 0))
 
     def _show_addr(self) -> None:
         self._show(f"{self.addr:04X}{self.read(self.addr):02X}")
@@ -159,6 +192,16 @@ class LoggerUnit:
     def press(self, key: str) -> str:
         """Press a key (or the RESET button); returns the display afterwards."""
         key = str(key).upper()
+        if key != "RESET":
+            if key not in KEY_CODES:
+                raise validate.InputError(
+                    f"key must be one of 0–F, {', '.join(COMMAND_KEYS)}; got {key!r}")
+            # The key goes through the 8279 FIFO, where the program reads it.
+            self.kbd.key(KEY_CODES[key])
+            if self.read(ADDR_KBD + 1) & 0x07:
+                self.write(ADDR_KBD + 1, 0x40)  # read FIFO
+                code = self.read(ADDR_KBD)
+                key = next(k for k, c in KEY_CODES.items() if c == code)
         if key == "RESET":
             self.reset()
         elif self.waiting_for_brake:
@@ -194,10 +237,17 @@ class LoggerUnit:
         self._show_addr()
 
     def reset(self) -> None:
-        """RESET: set the starred cells of Fig. 6-12 and show ``8000 FB``.
+        """RESET: program the chips, set the starred cells of Fig. 6-12, show ``8000 FB``.
 
-        RAM is otherwise kept (calibration survives a reset).
+        8279: prescaler 3Fh (÷31), mode 00h, clear.  8253: counter 0 in mode 3
+        with 1280 (2400 Hz, so an idle tape output is mark), counter 1 in
+        mode 2 with 0000h (the fifth-wheel counter).  RAM is otherwise kept
+        (calibration survives a reset).
         """
+        for cmd in (0x3F, 0x00, 0xC0):
+            self.write(ADDR_KBD + 1, cmd)
+        for port, byte in ((3, 0x36), (0, 0x00), (0, 0x05), (3, 0x74), (1, 0x00), (1, 0x00)):
+            self.write(ADDR_PIT + port, byte)
         self.write(RAM_BASE, START_FLAG)
         self.write(RAM_BASE + OFF_DIVIDER, 0xFF)
         self.write(RAM_BASE + OFF_END, 0xFF)
@@ -225,6 +275,7 @@ class LoggerUnit:
         n = 2000  # 10 s at 5 ms
         t = np.arange(n + 1) * SAMPLE_INTERVAL_S
         codes = self._adc(self._volts(self.calibration_move.sensed_g(t)))
+        self.adc_latch = int(codes[-1])
         zero, one = int(codes[0]), int(codes[1:].max())
         self.write(RAM_BASE + OFF_ZERO_G, zero)
         self.write(RAM_BASE + OFF_ONE_G, one)
@@ -260,11 +311,12 @@ class LoggerUnit:
         # Samples: BRAKE edge reloads counter 1 with 0000h; sample i at 5i ms.
         ts = np.arange(N_SAMPLES) * SAMPLE_INTERVAL_S
         pulses = np.searchsorted(pt, ts, side="right") - np.searchsorted(pt, 0.0, side="right")
-        raw = (-pulses) & 0xFFFF
+        raw = self._count_wheel(pulses)
         defl = phys.beam_response(truth.sensed_g, phys.FINE_DT_S, self.damper)
         i0 = int(np.searchsorted(truth.t_s, -1e-12))
         step = int(round(SAMPLE_INTERVAL_S / phys.FINE_DT_S))
         codes = self._adc(self._volts(defl[i0::step][:N_SAMPLES]))
+        self.adc_latch = int(codes[-1])
         base = RAM_BASE
         self.ram[OFF_ACCEL:OFF_ACCEL + N_SAMPLES] = codes.astype(np.uint8).tobytes()
         self.ram[OFF_WHEEL:OFF_WHEEL + 2 * N_SAMPLES] = raw.astype("<u2").tobytes()
@@ -280,6 +332,21 @@ class LoggerUnit:
                 "the car was still moving at the last sample")
         self.addr = RAM_BASE
         self._show_addr()
+
+    def _count_wheel(self, pulses) -> np.ndarray:
+        """Clock counter 1 with the pulses and latch/read it at every sample."""
+        self.write(ADDR_PIT + 3, 0x74)  # reload 0000h at the BRAKE edge
+        self.write(ADDR_PIT + 1, 0x00)
+        self.write(ADDR_PIT + 1, 0x00)
+        counter = self.pit.counters[1]
+        raw = np.empty(len(pulses), dtype=np.int64)
+        done = 0
+        for i, p in enumerate(pulses.tolist()):
+            counter.clock(p - done)
+            done = p
+            self.write(ADDR_PIT + 3, 0x40)  # latch counter 1
+            raw[i] = self.read(ADDR_PIT + 1) | (self.read(ADDR_PIT + 1) << 8)
+        return raw
 
     # ----------------------------------------------------------- TD
     def _td(self) -> None:
