@@ -182,7 +182,10 @@ def test_rerun_gives_identical_gradebook_and_feedback(tmp_path):
         outs.append(((tmp_path / f"run{k}" / "gb.csv").read_bytes(),
                      {p.name: p.read_bytes() for p in fb.glob("*.txt")}))
     assert outs[0] == outs[1]
-    assert b"alice,0,0,0,0,0,0,0,0,0,0,0,4,4" in outs[0][0]
+    header, _, *rows = outs[0][0].decode().splitlines()
+    alice = dict(zip(header.split(","), rows[0].split(",")))
+    assert alice["student"] == "alice" and alice["ex12_weight_mass"] == "4" and alice["total"] == "4"
+    assert [r.split(",")[0] for r in rows] == ["alice", "bob", "carol"]
 
 
 def test_a_submission_writing_to_guarded_files_stops_the_run(tmp_path):
@@ -324,6 +327,18 @@ def test_both_skid_constants_are_accepted_and_named():
     ("ex05d", None, "β³/27"),
     ("ex11b", lambda e: keys.find_part("ex11a")[1].accepted(keys.exercise("ex11").data)[0].value
      + 22.0, "Speeds do not add"),
+    ("ex13a", lambda e: (81 - 0x1E) / (0xB4 - 0x1E), "hexadecimal"),
+    ("ex13b", lambda e: 0.05, "printed 1/20"),
+    ("ex13d", lambda e: 10.0, "report's text claims"),
+    ("ex14b", lambda e: 0x0A + 32.2 * 96 * 2.4 / (38 * 22 / 15), "truncates"),
+    ("ex15a", lambda e: int(f"{e:08b}"[::-1], 2), "least significant bit first"),
+    ("ex15c", lambda e: 6 + 3010 * 8 / 300, "11 bits"),
+    ("ex16a", lambda e: [e[0], e[1], e[3], e[2]], "least significant byte first"),
+    ("ex16b", lambda e: [8, 2, 1, 30, 0x80], "two's complement"),
+    ("ex17c", lambda e: (e[0], 191 - e[1]), "y runs downward"),
+    ("ex17d", lambda e: (math.floor((735 - 1000) * 0.128 * 2) + 128,
+                         191 - (math.floor((328 - 750) * 0.128 * 2) + 96)),
+     "centre moves to the impact point"),
 ])
 def test_common_wrong_answers_get_their_hint(part_id, wrong, hint):
     ex, part, expected = _expected(part_id)

@@ -99,7 +99,7 @@ class Part:
 
     def tolerance_text(self) -> str:
         """The tolerance as stated to the trainee."""
-        if self.kind in ("integer", "choice"):
+        if self.kind in ("integer", "choice") or not (self.rel_tol or self.abs_tol):
             return "exact"
         unit = f" {self.unit}" if self.unit else ""
         pieces = []
