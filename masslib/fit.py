@@ -303,14 +303,8 @@ class _Problem:
         """(CRASH moment arms, moment arms through the impact point), in."""
         if imp is None or not imp.impulse_lbf_s > 0.0:
             return None
-        z = math.radians(imp.impulse_direction_deg)
-        f = (math.cos(z), math.sin(z))  # unit impulse on vehicle 2
-        geo = []
-        for j, sgn in ((0, -1.0), (1, 1.0)):
-            cx, cy = self.runs[j]["x_ft"], self.runs[j]["y_ft"]
-            rel = (self.impact_point[0] - cx, self.impact_point[1] - cy)
-            geo.append(12.0 * _cross(rel, (sgn * f[0], sgn * f[1])))
-        return tuple(imp.moment_arm_in), tuple(geo)
+        pos = [(r["x_ft"], r["y_ft"]) for r in self.runs]
+        return tuple(imp.moment_arm_in), moment_arms_through_point(imp, pos, self.impact_point)
 
     def fun(self, p):
         P = p.reshape(self.nv, 3)
@@ -350,6 +344,20 @@ class _Problem:
             rows[j] = self.nv + c
             J[:, c] = (self._residuals(Pc, res, rows)[0] - r0) / DIFF_STEPS[q]
         return J
+
+
+def moment_arms_through_point(imp, cg_ft, impact_point_ft):
+    """Moment arms (in) of the CRASH impulse line moved to pass through the impact point.
+
+    h_j = (P − c_j) × û_j, with û_2 the unit impulse on vehicle 2 and
+    û_1 = −û_2 (the sign convention of eq 4-13: h_j = I_zj ΔΩ_j / |F̂|).
+    """
+    z = math.radians(imp.impulse_direction_deg)
+    out = []
+    for j, sgn in ((0, -1.0), (1, 1.0)):
+        rel = (impact_point_ft[0] - cg_ft[j][0], impact_point_ft[1] - cg_ft[j][1])
+        out.append(12.0 * _cross(rel, (sgn * math.cos(z), sgn * math.sin(z))))
+    return tuple(out)
 
 
 def _check_run(j, run):

@@ -1,0 +1,40 @@
+"""Benchmark: a 10,000-sample Monte Carlo study of the broadside (issue 7).  Target <= 20 s.
+
+Forward chain per sample: linear prediction of the separation state, one
+batch TRAJECT pass of both cars and a Gauss-Newton correction, a second
+(verification) pass, CRASH.  Inputs: masslib.uncertainty.broadside_inputs()
+(assumed allowances: mu per surface, C_mu, weights, headings, rest
+positions and headings, cornering stiffness).
+
+Run: ``python benchmarks/bench_uncertainty.py [N]``.  Prints the figures; not a test.
+"""
+import os
+import sys
+import time
+
+from masslib import uncertainty as u
+
+
+def main(argv=None):
+    argv = sys.argv[1:] if argv is None else argv
+    n = int(argv[0]) if argv else 10000
+    u.run_study(n=20, seed=0)  # compile / load the numba cache
+    t0 = time.perf_counter()
+    res = u.run_study(n=n, seed=2026)
+    total = time.perf_counter() - t0
+    print(f"uncertainty study: {n} samples (seed 2026) in {total:.2f} s "
+          f"({'OK' if (n >= 10000 and total <= 20.0) else 'check'} vs 10,000 in <= 20 s), "
+          f"{4 * n} TRAJECT runs + {2 * n} CRASH solutions")
+    for line in res.lines()[1:]:
+        print(line)
+    bad = (~res.valid).sum()
+    print(f"  valid samples {int(res.valid.sum())}/{n}; {int(bad)} left out "
+          f"(re-aimed rest position more than 1 ft off, or a run not stopping)")
+    top = ", ".join(r[0] for r in res.tornado["rows"][:4])
+    print(f"  largest one-at-a-time swings: {top}")
+    print(f"  (load average {os.getloadavg()[0]:.2f} on {os.cpu_count()} cores)")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
