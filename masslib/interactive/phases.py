@@ -21,7 +21,6 @@ from __future__ import annotations
 import math
 
 import ipywidgets as widgets
-import numpy as np
 
 from ..examples import broadside
 from ..examples.broadside import FORD_FINAL_TRACTIVE_EFFORT
@@ -31,12 +30,12 @@ COLORS = ("C0", "C3")
 NAMES = ("Chevrolet", "Ford")
 
 
-def _outline(ax, vehicle, x, y, heading, color, **kw):
+def _outline(ax, vehicle, x, y, heading, color, lw=1.0, alpha=1.0):
+    """Body outline plus a line from the c.g. to the front bumper (shows the heading)."""
     o = vehicle.outline_ft(x, y, heading)
-    ax.fill(o[:, 0], o[:, 1], facecolor="none", edgecolor=color, **kw)
+    ax.fill(o[:, 0], o[:, 1], facecolor="none", edgecolor=color, lw=lw, alpha=alpha)
     front = (o[0] + o[1]) / 2.0
-    ax.plot([x, front[0]], [y, front[1]], color=color, lw=0.8, **{k: v for k, v in kw.items()
-                                                                      if k == "ls"})
+    ax.plot([x, front[0]], [y, front[1]], color=color, lw=0.8 * lw, alpha=alpha)
 
 
 def draw_scene(ax, case, trajectories=None, *, approach_ft=35.0):
@@ -105,7 +104,7 @@ def _draw(fig, case, chevrolet_speed_mph, ford_speed_mph, ford_rear_locked):
     trajs, res = run_phases(case, chevrolet_speed_mph, ford_speed_mph, ford_rear_locked)
     ax, ax2 = fig.subplots(1, 2, gridspec_kw={"width_ratios": [1.25, 1]})
     draw_scene(ax, case, trajs)
-    ax.legend(fontsize=6, loc="upper left")
+    ax.legend(fontsize=6, loc="lower left")
     for i, t in enumerate(trajs):
         ax2.plot(t.t_s, t.speed_mph, color=COLORS[i], label=f"{NAMES[i]} speed")
     ax2.set_xlabel("time after separation (s)")

@@ -19,6 +19,7 @@ import math
 
 import ipywidgets as widgets
 import numpy as np
+from matplotlib.patches import Rectangle
 
 from .. import tire
 from ..units import RAD_PER_DEG, mph_to_in_s
@@ -115,8 +116,6 @@ def _draw_circle(fig, tractive_effort_pct, slip_angle_deg, mu, normal_load_lbf):
 
 
 def _rect(w, h):
-    from matplotlib.patches import Rectangle
-
     return Rectangle((-w / 2, -h / 2), w, h, facecolor="0.2", edgecolor="k")
 
 
