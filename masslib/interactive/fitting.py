@@ -1,0 +1,97 @@
+"""Lesson 13 panel: replay the automatic fit run by run, like the report's manual loop.
+
+An iteration slider steps through the recorded model evaluations of
+:func:`masslib.fit.fit_broadside` (each one a pair of TRAJECT runs); a
+toggle switches between the two hypotheses (Ford rear wheels locked or
+free).  The figure shows both paths of that run on the **reconstructed**
+scene and, below, the fit's cost against the run number.
+"""
+from __future__ import annotations
+
+import ipywidgets as widgets
+import numpy as np
+
+from .. import fit
+from ..examples import broadside
+from .broadside import outside_legend, plot_run, plot_scene
+from .panel import Panel
+
+
+def replay_run(case, hypothesis_fit, number):
+    """TRAJECT histories of both cars for recorded run ``number`` (1-based) of a hypothesis."""
+    it = hypothesis_fit.iterations[number - 1]
+    runs = fit.broadside_runs(case)
+    out = []
+    for j in (0, 1):
+        kw = dict(runs[j], **hypothesis_fit.overrides[j])
+        veh = kw.pop("vehicle")
+        s = it.separation[j]
+        from ..trajectory import simulate
+
+        out.append(simulate(veh, speed_mph=s.speed_mph,
+                            velocity_direction_deg=s.velocity_direction_deg,
+                            yaw_rate_deg_s=s.yaw_rate_deg_s, **kw))
+    return it, out
+
+
+class FittingPanel(Panel):
+    """Fit replay; ``last`` holds (FitIteration, [traj_chevrolet, traj_ford])."""
+
+    def __init__(self, case, result, controls):
+        self.case = case
+        self.result = result
+        self.last = None
+        super().__init__(controls, self._draw_case, figsize=(8.5, 7.0))
+
+    def _draw_case(self, fig, hypothesis, run):
+        f = self.result.fits[hypothesis]
+        n = len(f.iterations)
+        run = int(min(max(run, 1), n))
+        it, trajs = replay_run(self.case, f, run)
+        self.last = (it, trajs)
+        gs = fig.add_gridspec(2, 1, height_ratios=(3, 1))
+        ax = fig.add_subplot(gs[0])
+        plot_scene(ax, self.case, legend=False)
+        for j, t in enumerate(trajs):
+            plot_run(ax, t, j, lw=1.5, label=f"{t.vehicle.name}, run {run}")
+        outside_legend(ax)
+        ax2 = fig.add_subplot(gs[1])
+        costs = [i.cost for i in f.iterations]
+        ax2.semilogy(np.arange(1, n + 1), np.maximum(costs, 1e-12), "o-", ms=3, color="0.4")
+        ax2.semilogy([run], [max(it.cost, 1e-12)], "o", ms=8, color="tab:orange")
+        ax2.set_xlabel("model evaluation (one pair of TRAJECT runs)")
+        ax2.set_ylabel("cost ½Σr² (σ units)")
+        ax2.set_title(f"Fit under '{hypothesis}': {n} recorded runs", fontsize=9)
+        ax2.grid(alpha=0.3)
+        fig.subplots_adjust(left=0.1, right=0.62, bottom=0.08, top=0.95, hspace=0.35)
+        s1, s2 = it.separation
+        miss = [float(np.hypot(*(np.array(it.rest_ft[j]) - self.case.scene.rest_ft[j])))
+                for j in (0, 1)]
+        return (f"Run {run} of {n} ({hypothesis}): Chevrolet {s1.speed_mph:.2f} mph, "
+                f"{s1.velocity_direction_deg:.1f} deg, {s1.yaw_rate_deg_s:.1f} deg/s; Ford "
+                f"{s2.speed_mph:.2f} mph, {s2.velocity_direction_deg:.1f} deg, "
+                f"{s2.yaw_rate_deg_s:.1f} deg/s<br>rest positions miss the scene by "
+                f"{miss[0]:.2f} and {miss[1]:.2f} ft; cost {it.cost:.4g}")
+
+
+def build_fitting_panel(result=None, case=None) -> FittingPanel:
+    """Replay panel for a broadside fit (runs :func:`masslib.fit.fit_broadside` if not given).
+
+    Returns
+    -------
+    FittingPanel
+        ``controls``: hypothesis (dropdown), run (slider, 1 … number of
+        recorded runs of the chosen hypothesis); ``last``: (FitIteration,
+        trajectories) of the run shown; ``result``: the FitResult.
+    """
+    case = broadside() if case is None else case
+    result = fit.fit_broadside(case) if result is None else result
+    labels = list(result.fits)
+    nmax = max(len(f.iterations) for f in result.fits.values())
+    controls = {
+        "hypothesis": widgets.Dropdown(options=labels, value=result.best.label,
+                                       description="hypothesis"),
+        "run": widgets.IntSlider(value=1, min=1, max=nmax, step=1, continuous_update=False,
+                                 description="run", layout=widgets.Layout(width="520px")),
+    }
+    return FittingPanel(case, result, controls)

@@ -1,0 +1,101 @@
+"""Lesson 11 panel: what-if sensitivity of the broadside impact speeds.
+
+Sliders move one input at a time away from the broadside's nominal values
+(friction on asphalt and grass, C_μ of eq 3-12, the Chevrolet's heading,
+the Ford's measured rest position).  Each change runs the forward chain of
+:mod:`masslib.uncertainty` for one sample: batch TRAJECT for both cars, the
+linearised re-fit of the separation state to the (possibly moved) rest
+positions, a verifying run, and CRASH (eqs 4-11 … 4-13).  The figure
+compares the impact and separation speeds with the nominal ones.
+"""
+from __future__ import annotations
+
+import ipywidgets as widgets
+import numpy as np
+
+from .. import uncertainty
+from .panel import Panel
+
+NAMES = ("Chevrolet (veh 1)", "Ford (veh 2)")
+
+
+def what_if(chain, **changes):
+    """Impact speeds (mph), separation states and misses for one set of changed inputs.
+
+    ``changes`` are values (not offsets) for names of
+    :data:`masslib.uncertainty.INPUTS`; the others stay nominal.
+    """
+    s = {k: np.array([v], dtype=float) for k, v in chain.nominal_inputs.items()}
+    for k, v in changes.items():
+        if k not in s:
+            raise ValueError(f"unknown input {k!r}; accepted: {', '.join(s)}")
+        s[k] = np.array([float(v)])
+    for k, x in s.items():
+        uncertainty._check_values(k, x)
+    out = uncertainty.forward(chain, s, check=True)
+    return out["impact_speed_mph"][0], out["separation"][0], out["miss_ft"][0]
+
+
+class SensitivityPanel(Panel):
+    """What-if panel; ``last`` holds (impact speeds, separation (2, 3), miss_ft)."""
+
+    def __init__(self, chain, controls):
+        self.chain = chain
+        self.nominal = what_if(chain)
+        self.last = None
+        super().__init__(controls, self._draw_case, figsize=(8.5, 3.8))
+
+    def _draw_case(self, fig, mu_asphalt, mu_grass, c_mu, heading_1_deg, rest_y_2_ft):
+        v, sep, miss = what_if(self.chain, mu_asphalt=mu_asphalt, mu_grass=mu_grass, c_mu=c_mu,
+                               heading_1_deg=heading_1_deg, rest_y_2_ft=rest_y_2_ft)
+        self.last = (v, sep, miss)
+        v0, sep0, _ = self.nominal
+        x = np.arange(2)
+        ax1, ax2 = fig.subplots(1, 2)
+        for ax, a, b, what in ((ax1, v0, v, "impact speed (mph)"),
+                               (ax2, sep0[:, 0], sep[:, 0], "separation speed (mph)")):
+            ax.bar(x - 0.2, a, 0.4, label="nominal (reconstructed case)", color="0.7")
+            ax.bar(x + 0.2, b, 0.4, label="what-if", color="tab:orange")
+            for xi, val in zip(x + 0.2, b):
+                ax.annotate(f"{val:.1f}", (xi, val), ha="center", va="bottom", fontsize=8)
+            ax.set_xticks(x, NAMES)
+            ax.set_ylabel(what)
+            ax.grid(axis="y", alpha=0.3)
+        ax1.set_title("CRASH impact speeds")
+        ax2.set_title("Re-fitted separation speeds")
+        ax1.legend(fontsize=7, loc="upper right")
+        fig.tight_layout()
+        return (f"What-if: Chevrolet {v[0]:.1f} mph (nominal {v0[0]:.1f}), Ford {v[1]:.2f} mph "
+                f"(nominal {v0[1]:.2f}); separation speeds {sep[0, 0]:.1f} and "
+                f"{sep[1, 0]:.1f} mph; re-aimed runs land {miss[0]:.2f} and {miss[1]:.2f} ft from "
+                f"the rest positions")
+
+
+def build_sensitivity_panel(chain=None) -> SensitivityPanel:
+    """Sliders for μ (asphalt, grass), C_μ, the Chevrolet's heading and the Ford's rest y.
+
+    Returns
+    -------
+    SensitivityPanel
+        ``controls``: mu_asphalt, mu_grass, c_mu, heading_1_deg, rest_y_2_ft;
+        ``last``: (impact speeds (2,), separation (2, 3), miss_ft (2,)).
+    """
+    chain = uncertainty.build_chain() if chain is None else chain
+    nom = chain.nominal_inputs
+    style = dict(continuous_update=False, style={"description_width": "220px"},
+                 layout=widgets.Layout(width="520px"))
+    controls = {
+        "mu_asphalt": widgets.FloatSlider(value=nom["mu_asphalt"], min=0.6, max=0.9, step=0.01,
+                                          description="μ asphalt", **style),
+        "mu_grass": widgets.FloatSlider(value=nom["mu_grass"], min=0.3, max=0.6, step=0.01,
+                                        description="μ grass", **style),
+        "c_mu": widgets.FloatSlider(value=nom["c_mu"], min=-0.0005, max=0.0, step=0.00005,
+                                    readout_format=".5f", description="C_μ (s/in)", **style),
+        "heading_1_deg": widgets.FloatSlider(value=nom["heading_1_deg"], min=85.0, max=95.0,
+                                             step=0.5, description="Chevrolet heading (deg)",
+                                             **style),
+        "rest_y_2_ft": widgets.FloatSlider(value=nom["rest_y_2_ft"], min=nom["rest_y_2_ft"] - 3,
+                                           max=nom["rest_y_2_ft"] + 3, step=0.25,
+                                           description="Ford rest position y (ft)", **style),
+    }
+    return SensitivityPanel(chain, controls)
