@@ -18,7 +18,7 @@ def evaluate(part_id: str, answer) -> Verdict:
     is accepted when that exercise has a single part.
     """
     try:
-        if len(part_id) == 4 and part_id in keys.registry():
+        if isinstance(part_id, str) and len(part_id) == 4:
             ex = keys.exercise(part_id)
             if len(ex.parts) != 1:
                 ids = ", ".join(p.id for p in ex.parts)

@@ -34,6 +34,7 @@ import traceback
 PRELOAD = ("masslib", "masslib.units", "masslib.validate", "masslib.tire", "masslib.vehicle",
            "masslib.trajectory", "masslib.impact", "masslib.handcalc", "masslib.grading",
            "masslib.grading.checks", "masslib.grading.spec", "masslib.grading.keys")
+_ADDRESS = re.compile(r"0x[0-9a-fA-F]{6,}")  # object addresses change from run to run
 _IMPORT_RE = re.compile(r"\b(masslib(?:\.[A-Za-z_][A-Za-z0-9_]*)*)")
 
 
@@ -146,7 +147,7 @@ def describe_error(exc, n, filename, limit_s, mem_mb):
         return f"not answered: {where} still raises NotImplementedError"
     if isinstance(exc, SystemExit):
         return f"exception: {at} called exit()"
-    msg = str(exc).replace("\n", " ")
+    msg = _ADDRESS.sub("0x…", str(exc).replace("\n", " "))
     if len(msg) > 160:
         msg = msg[:157] + "..."
     return f"exception: {at} raised {type(exc).__name__}: {msg}"
@@ -178,7 +179,11 @@ def run(job, chan):
         except Exception:
             pass
     import masslib.grading as grading
-    grading.keys.registry()
+    for ex_id in sorted(job["exercises"]):
+        try:
+            grading.keys.exercise(ex_id)  # the keys its check() calls will use
+        except KeyError:
+            pass
     genuine_check = grading.check
     snap = _snapshot()
     signal.signal(signal.SIGALRM, _on_alarm)

@@ -267,10 +267,10 @@ def _run_hidden(records: list, refs: dict) -> list:
         files = [str(refs[e].tests_path) for e in used]
         if not files:
             return []
-        env = dict(os.environ, **{ANSWERS_ENV: str(ans), RESULTS_ENV: str(res),
-                                  "PYTEST_DISABLE_PLUGIN_AUTOLOAD": "1",
-                                  "PYTHONPATH": str(ROOT) + os.pathsep
-                                  + os.environ.get("PYTHONPATH", "")})
+        env = {k: v for k, v in os.environ.items() if k not in ("PYTEST_ADDOPTS", "PYTEST_PLUGINS")}
+        env.update({ANSWERS_ENV: str(ans), RESULTS_ENV: str(res),
+                    "PYTEST_DISABLE_PLUGIN_AUTOLOAD": "1",
+                    "PYTHONPATH": str(ROOT) + os.pathsep + os.environ.get("PYTHONPATH", "")})
         cmd = [sys.executable, "-m", "pytest", "-q", "--tb=no", "-p", "no:cacheprovider",
                "-p", "masslib.grading.hidden", "-c", str(Path(tmp, "pytest.ini")),
                "--rootdir", tmp, "--import-mode=importlib", *files]

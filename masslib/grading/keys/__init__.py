@@ -22,11 +22,9 @@ def registry() -> dict:
     """
     if not _CACHE:
         found = {}
-        for info in sorted(pkgutil.iter_modules(__path__), key=lambda m: m.name):
-            if not _NAME.match(info.name):
-                continue
+        for name in module_names():
             try:
-                mod = importlib.import_module(f"{__name__}.{info.name}")
+                mod = importlib.import_module(f"{__name__}.{name}")
             except ImportError:
                 continue
             ex = mod.EXERCISE
@@ -35,8 +33,25 @@ def registry() -> dict:
     return dict(_CACHE)
 
 
+def module_names() -> list:
+    """Names of the key modules (``exNN_name``), sorted, without importing them."""
+    return sorted(m.name for m in pkgutil.iter_modules(__path__) if _NAME.match(m.name))
+
+
 def exercise(exercise_id: str):
-    """The :class:`~masslib.grading.spec.Exercise` with this id (``"ex05"``)."""
+    """The :class:`~masslib.grading.spec.Exercise` with this id (``"ex05"``).
+
+    Imports only that exercise's key, so a self-check in one notebook does
+    not pay for the libraries of every other exercise.
+    """
+    if exercise_id in _CACHE:
+        return _CACHE[exercise_id]
+    for name in module_names():
+        if name.startswith(f"{exercise_id}_"):
+            try:
+                return importlib.import_module(f"{__name__}.{name}").EXERCISE
+            except ImportError:
+                break
     reg = registry()
     if exercise_id not in reg:
         raise KeyError(f"no exercise {exercise_id!r}; known: {', '.join(reg)}")
