@@ -11,8 +11,13 @@ Modules, one per idea of the report:
 ``vehicle``      vehicle geometry and loads, eqs 3-1 … 3-4, 3-10, 3-11
 ``trajectory``   TRAJECT, the 3-DOF integrator, eqs 3-5 … 3-9
 ``impact``       CRASH, impulse-momentum impact analysis, eqs 4-1 … 4-13
+``classification``  CRASH for any known/unknown classification, Tables 4-1 … 4-3
 ``handcalc``     hand calculations: eqs 5-1, 6-1, 6-2
-``examples``     the report's broadside case (Tables 5-5 … 5-10)
+``skid``         skid-test analysis, chapter VI (with ``skid_site``)
+``workstation``  the MASS O.S.: file library, commands, execution (chapter V)
+``grading``      graded exercises: self-check and the instructor's grader
+``examples``     the report's broadside case (Tables 5-5 … 5-10), skid tests, sessions
 ``devices``      emulators of the MASS hardware
+``interactive``  widget panels for the lessons
 """
 __version__ = "0.1.0"

@@ -122,10 +122,18 @@ def speed_after_skid_mph(initial_speed_mph, distance_ft, drag_factor, *,
     return math.sqrt(rest) if rest > 0.0 else 0.0
 
 
-def stopping_distance_ft(speed_mph, drag_factor, *, g_ft_s2=G_FT_S2):
-    """Distance to stop from ``speed_mph`` at constant deceleration f·g: v²/(2fg), ft."""
-    v = mph_to_ft_s(validate.in_range("speed_mph", speed_mph, "mph", 0.0, 200.0))
+def stopping_distance_ft(speed_mph, drag_factor, *, g_ft_s2=G_FT_S2, constant=None):
+    """Distance to stop from ``speed_mph`` at constant deceleration f·g, ft.
+
+    v²/(2fg) by default; with ``constant`` given (30 or 29.94), the inverse of
+    eq 6-2, S²/(C·f), so that it pairs with :func:`skid_speed_mph` using the
+    same convention.
+    """
+    s = validate.in_range("speed_mph", speed_mph, "mph", 0.0, 200.0)
     f = validate.positive("drag_factor", drag_factor, "g", 2.0)
+    if constant is not None:
+        return s * s / (_constant(constant) * f)
+    v = mph_to_ft_s(s)
     return v * v / (2.0 * f * g_ft_s2)
 
 

@@ -9,6 +9,9 @@ from .broadside import REPORT, BroadsideCase, BroadsideScene, broadside
 _LAZY = {
     "skid_site_one": "masslib.examples.skidtest",
     "skid_site_two": "masslib.examples.skidtest",
+    "june_1982": "masslib.examples.skidtest",
+    "REPORT_TABLE_6_2": "masslib.examples.skidtest",
+    "REPORT_TABLE_6_3": "masslib.examples.skidtest",
     "broadside_session": "masslib.examples.session",
 }
 

@@ -25,7 +25,9 @@ here from the report's own numbers; nothing below is a measurement.
 * Asphalt/grass boundary: a straight edge parallel to the Chevrolet's road,
   placed (10.5 ft to the Ford's side of the impact point) so that the Ford
   in the final reconstruction slides onto the grass for the last third of
-  its path, as the chapter V hand calculation assumes.
+  its path, as the chapter V hand calculation assumes.  For TRAJECT the edge
+  is a whole line: everything beyond it counts as grass, including the cross
+  road west of the intersection, which neither car reaches.
 * Rest positions: where the final reconstruction (Table 5-9 inputs) comes to
   rest.  They are consistent with the slide lengths of the hand
   calculation: 86.4 ft for the Chevrolet and 92 ft for the Ford.
