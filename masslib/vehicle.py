@@ -103,7 +103,7 @@ class Vehicle:
     cornering_stiffness_lbf_per_deg: tuple = (150.0, 150.0, 150.0, 150.0)
     rear_steer_deg: float = 0.0
     yaw_inertia_source: str = "given"
-    _cache: dict = field(default_factory=dict, repr=False, compare=False)
+    _cache: dict = field(default_factory=dict, init=False, repr=False, compare=False)
 
     def __post_init__(self):
         set_ = lambda k, v: object.__setattr__(self, k, v)  # noqa: E731

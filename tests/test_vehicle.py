@@ -85,3 +85,13 @@ def test_bad_vehicle_data_is_rejected_with_name_and_unit(kw, word):
     with pytest.raises(ValueError, match=word) as e:
         chev(**kw)
     assert "range" in str(e.value) or "finite" in str(e.value)
+
+
+def test_replaced_copy_does_not_share_wheel_geometry():
+    import dataclasses
+
+    case = broadside()
+    before = case.simulate(1).rest_heading_deg
+    bent = dataclasses.replace(case.ford, rear_steer_deg=4.0)
+    assert not np.allclose(bent.wheel_positions_in(), case.ford.wheel_positions_in())
+    assert case.simulate(1).rest_heading_deg == before
