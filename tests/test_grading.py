@@ -480,3 +480,26 @@ def test_self_check_works_from_the_unpacked_bundle_alone(bundle_zip, tmp_path):
     assert out.returncode == 0, out.stderr
     lines = out.stdout.splitlines()
     assert lines[0].startswith("✔ ex12a: correct") and "slugs" in lines[1]
+
+
+def test_notebooks_are_valid_without_outputs_and_carry_nbgrader_metadata():
+    for folder in (SOLUTIONS, EXERCISES):
+        for path in sorted(folder.glob("ex*.ipynb")):
+            nb = notebook.read(path)
+            nbformat.validate(nb)
+            for cell in nb.cells:
+                meta = notebook.info(cell)
+                assert meta.get("role") in notebook.ROLES, (path.name, cell.get("id"))
+                ng = cell.metadata["nbgrader"]
+                assert ng["grade_id"] == meta["grade_id"] and ng["schema_version"] == 3
+                assert ng["locked"] == (meta["role"] != "solution")
+                assert ng["solution"] == (meta["role"] == "solution")
+                if cell.cell_type == "code":
+                    assert cell.outputs == [] and cell.execution_count is None
+
+
+def test_hidden_probe_calls_trainee_functions_with_unseen_inputs(graded):
+    text = _feedback(graded, "ref")
+    assert "[PASS] 2/2  (c) skid_speed() gives the right speed for other skids" in text
+    assert "[PASS] 2/2  (c) pixel() maps other image points correctly" in text
+    assert "missing function: `pixel` is not defined" in _feedback(graded, "blank")

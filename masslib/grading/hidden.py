@@ -89,15 +89,28 @@ def expect_part(submission: Submission, part_id: str):
 
 def expect_probe(submission: Submission, name: str, expected: list, *, rel_tol=0.0,
                  abs_tol=0.0, what=""):
-    """Compare the hidden calls of ``name`` with expected numbers, without revealing them."""
+    """Compare the hidden calls of ``name`` with expected numbers, without revealing them.
+
+    Each expected item is a number or a sequence of numbers (compared element-wise).
+    """
     calls = submission.probe(name)
     bad = 0
+
+    def close(got, exp):
+        got = _as_float(got)
+        return got is not None and math.isfinite(got) and abs(got - exp) <= max(
+            abs_tol, rel_tol * abs(exp))
+
     for call, exp in zip(calls, expected):
         if "error" in call:
             raise CheckFailed(call["error"])
-        got = _as_float(call["value"])
-        if got is None or not math.isfinite(got) or abs(got - exp) > max(abs_tol, rel_tol * abs(exp)):
-            bad += 1
+        got = call["value"]
+        if isinstance(exp, (list, tuple)):
+            ok = (isinstance(got, list) and len(got) == len(exp)
+                  and all(close(g, e) for g, e in zip(got, exp)))
+        else:
+            ok = close(got, exp)
+        bad += not ok
     if bad or len(calls) != len(expected):
         raise CheckFailed(f"`{name}()` gave a wrong {what or 'result'} for {bad} of "
                           f"{len(expected)} hidden cases")
