@@ -219,7 +219,8 @@ def _check_values(name, x):
                 "values outside the accepted range")
         raise validate.InputError(
             f"{name} ({what}): {k} of {x.size} values give {sign}; accepted range "
-            f"{'(' if name in _OPEN_LOW else '['}{lo:g}, {hi:g}] {unit}. Narrow or truncate "
+            f"{'(' if name in _OPEN_LOW else '['}{lo:g}, {hi:g}]{' ' + unit if unit else ''}. "
+            f"Narrow or truncate "
             f"the distribution.")
 
 
@@ -233,7 +234,8 @@ def _check_distribution(name, dist):
                 "values outside the accepted range")
         raise validate.InputError(
             f"{name} ({what}): the distribution {dist!r} allows {kind}; accepted range "
-            f"{'(' if name in _OPEN_LOW else '['}{lo:g}, {hi:g}] {unit}. (A normal distribution "
+            f"{'(' if name in _OPEN_LOW else '['}{lo:g}, {hi:g}]{' ' + unit if unit else ''}. "
+            f"(A normal distribution "
             f"counts as reaching mean ± 5 sd.)  Narrow it, or use Uniform or Resample.")
 
 
