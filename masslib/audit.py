@@ -353,7 +353,8 @@ def explain_broadside(case=None, fit_result=None) -> list:
     mu_f = explained_weighted_friction(
         e["ford"]["mus"], e["ford"]["fractions"],
         sources={"mus": "measured: Table 5-7 (asphalt, grass)",
-                 "distances_ft": "reconstructed: fractions 2/3, 1/3 of the slide (chapter V)"})
+                 "distances_ft": "reconstructed: fractions 2/3, 1/3 of the slide, only the ratio "
+                                 "matters (chapter V)"})
     chev = explained_separation_speed(
         e["chevrolet"]["mu"], e["chevrolet"]["distance_ft"],
         sources={"mu": "measured: Table 5-7 asphalt",
