@@ -1,0 +1,39 @@
+"""The project's promises about itself: README commands, CI, clean notebooks, lesson map."""
+import json
+import re
+from pathlib import Path
+
+REPO = Path(__file__).resolve().parents[1]
+README = (REPO / "README.md").read_text()
+
+
+def _commands():
+    return re.findall(r"```bash\n(.+?)\n```", README, flags=re.S)[:2]
+
+
+def test_readme_opens_with_install_and_test_commands():
+    start, test = _commands()
+    assert "jupyter lab course/lessons/00_welcome.ipynb" in start
+    assert "pytest" in test
+
+
+def test_ci_runs_the_readme_test_command_verbatim():
+    _, test = _commands()
+    ci = (REPO / ".ci" / "run").read_text()
+    assert test.strip() in [line.strip() for line in ci.splitlines()]
+    assert "set -euo pipefail" in ci
+
+
+def test_committed_notebooks_have_no_outputs():
+    for nb_path in list((REPO / "course").rglob("*.ipynb")) + list((REPO / "exercises").glob("*.ipynb")) \
+            + list((REPO / "solutions").glob("*.ipynb")):
+        nb = json.loads(nb_path.read_text())
+        for cell in nb["cells"]:
+            if cell["cell_type"] == "code":
+                assert not cell.get("outputs"), f"{nb_path.name} carries outputs"
+                assert cell.get("execution_count") is None, f"{nb_path.name} has execution counts"
+
+
+def test_every_lesson_is_on_the_readme_lesson_map():
+    for nb in sorted((REPO / "course" / "lessons").glob("*.ipynb")):
+        assert f"`{nb.name}`" in README, f"{nb.name} missing from the README lesson map"
