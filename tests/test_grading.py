@@ -503,3 +503,22 @@ def test_hidden_probe_calls_trainee_functions_with_unseen_inputs(graded):
     assert "[PASS] 2/2  (c) skid_speed() gives the right speed for other skids" in text
     assert "[PASS] 2/2  (c) pixel() maps other image points correctly" in text
     assert "missing function: `pixel` is not defined" in _feedback(graded, "blank")
+
+
+def test_kernel_engine_grades_like_the_default_engine(tmp_path):
+    """--engine kernel (nbclient + a Jupyter kernel): same points, same kinds of reasons."""
+    subs = tmp_path / "subs"
+    subs.mkdir()
+    for name in ("ex12_weight_mass", "ex01_skid_speed"):
+        (subs / f"ref__{name}.ipynb").write_bytes((SOLUTIONS / f"{name}.ipynb").read_bytes())
+    (subs / "blank__ex12.ipynb").write_bytes((EXERCISES / "ex12_weight_mass.ipynb").read_bytes())
+    (subs / "loop__ex12.ipynb").write_text(make_bad_submission(_fixture("infinite_loop")),
+                                           encoding="utf-8")
+    book = grader.grade(subs, timeout_s=40.0, cell_timeout_s=3.0, guard_dirs=GUARD,
+                        engine="kernel")
+    fb = grader.write(book, tmp_path / "gb.csv")
+    assert book.points[("ref", "ex12")] == 4 and book.points[("ref", "ex01")] == 6
+    assert book.points[("blank", "ex12")] == 0 and book.points[("loop", "ex12")] == 0
+    assert "still raises NotImplementedError" in (fb / "blank.txt").read_text(encoding="utf-8")
+    assert "timeout: cell 4, line 1 did not finish within 3 s" in (
+        fb / "loop.txt").read_text(encoding="utf-8")

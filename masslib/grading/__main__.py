@@ -2,6 +2,7 @@
 
 grade SUBMISSIONS_DIR --out gradebook.csv [--feedback DIR] [--timeout S]
       [--cell-timeout S] [--memory-mb MB] [--workers N] [--solutions DIR]
+      [--engine exec|kernel]
     Grade every submitted notebook; write the gradebook and one feedback
     file per student (default: feedback/ beside the CSV).
 build [--check]
@@ -31,6 +32,9 @@ def main(argv=None) -> int:
     g.add_argument("--cell-timeout", type=float, default=10.0, help="per cell, s")
     g.add_argument("--memory-mb", type=int, default=1024, help="address-space limit, MB")
     g.add_argument("--workers", type=int, default=2)
+    g.add_argument("--engine", choices=("exec", "kernel"), default="exec",
+                   help="exec: cells run in a plain Python child (fast, default); "
+                        "kernel: a Jupyter kernel via nbclient (for IPython-specific notebooks)")
     b = sub.add_parser("build", help="regenerate exercises/ from solutions/")
     b.add_argument("--check", action="store_true", help="only report drift")
     u = sub.add_parser("bundle", help="write the student zip")
@@ -38,13 +42,21 @@ def main(argv=None) -> int:
     args = p.parse_args(argv)
 
     if args.cmd == "grade":
+        from pathlib import Path
+
         from . import grader
+        if not Path(args.submissions).is_dir():
+            print(f"error: {args.submissions} is not a folder of submitted notebooks",
+                  file=sys.stderr)
+            return 2
         book = grader.grade(args.submissions, solutions_dir=args.solutions,
                             timeout_s=args.timeout, cell_timeout_s=args.cell_timeout,
-                            mem_mb=args.memory_mb, workers=args.workers)
+                            mem_mb=args.memory_mb, workers=args.workers, engine=args.engine)
         fb = grader.write(book, args.out, args.feedback)
         print(f"graded {len(book.students)} students on {len(book.exercises)} exercises: "
               f"{args.out}, feedback in {fb}")
+        for line in grader.problem_summary(book):
+            print("  " + line)
         return 0
     if args.cmd == "build":
         from .build import build

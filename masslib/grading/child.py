@@ -165,36 +165,43 @@ def _on_alarm(signum, frame):
     raise CellTimeout()
 
 
-def run(job, chan):
-    from masslib.grading.spec import to_plain
+class Session:
+    """Grading state of one notebook run: preloaded masslib, its snapshot, the namespace.
 
-    limit_s = float(job["cell_timeout"])
-    mem_mb = int(job["mem_mb"])
-    wanted = set(PRELOAD)
-    for cell in job["cells"]:
-        wanted.update(_IMPORT_RE.findall(cell["source"]))
-    for name in sorted(wanted):
-        try:
-            importlib.import_module(name)
-        except Exception:
-            pass
-    import masslib.grading as grading
-    for ex_id in sorted(job["exercises"]):
-        try:
-            grading.keys.exercise(ex_id)  # the keys its check() calls will use
-        except KeyError:
-            pass
-    genuine_check = grading.check
-    snap = _snapshot()
-    signal.signal(signal.SIGALRM, _on_alarm)
+    Used by both engines: directly by :func:`run` (cells exec'd here) and,
+    with the kernel engine, inside the Jupyter kernel through injected cells.
+    """
 
-    ns = {"__name__": "__main__", "__builtins__": builtins}
-    last = {}
-    for ex_id, spec in job["exercises"].items():
-        last.setdefault(spec.get("last", -1), []).append(ex_id)
+    def __init__(self, job, chan, ns):
+        self.job, self.chan, self.ns = job, chan, ns
+        self.limit_s = float(job["cell_timeout"])
+        self.mem_mb = int(job["mem_mb"])
+        wanted = set(PRELOAD)
+        for cell in job["cells"]:
+            wanted.update(_IMPORT_RE.findall(cell["source"]))
+        for name in sorted(wanted):
+            try:
+                importlib.import_module(name)
+            except Exception:
+                pass
+        import masslib.grading as grading
+        for ex_id in sorted(job["exercises"]):
+            try:
+                grading.keys.exercise(ex_id)  # the keys its check() calls will use
+            except KeyError:
+                pass
+        self.genuine_check = grading.check
+        self.snap = _snapshot()
+        signal.signal(signal.SIGALRM, _on_alarm)
+        self.last = {}
+        for ex_id, spec in job["exercises"].items():
+            self.last.setdefault(spec.get("last", -1), []).append(ex_id)
 
-    def finish(ex_id):
-        spec = job["exercises"][ex_id]
+    def finish(self, ex_id):
+        """Send the answers, probe results and tampering found for one exercise."""
+        from masslib.grading.spec import to_plain
+
+        ns, spec = self.ns, self.job["exercises"][ex_id]
         answers = {v: to_plain(ns[v]) for v in spec["vars"] if v in ns}
         probes = {}
         for fname, calls in spec.get("probes", {}).items():
@@ -205,14 +212,25 @@ def run(job, chan):
             out = []
             for args in calls:
                 try:
-                    out.append({"value": to_plain(_with_timer(limit_s, f, *args))})
+                    out.append({"value": to_plain(_with_timer(self.limit_s, f, *args))})
                 except BaseException as exc:  # noqa: BLE001 - report, never crash
-                    out.append({"error": describe_error(exc, 0, "<probe>", limit_s, mem_mb)
+                    out.append({"error": describe_error(exc, 0, "<probe>", self.limit_s,
+                                                        self.mem_mb)
                                 .replace("cell 0", f"calling {fname}()")})
             probes[fname] = {"calls": out}
-        chan.send(type="answers", exercise=ex_id, answers=answers, probes=probes,
-                  tamper=_tampered(snap, ns, genuine_check))
+        self.chan.send(type="answers", exercise=ex_id, answers=answers, probes=probes,
+                       tamper=_tampered(self.snap, ns, self.genuine_check))
 
+    def done(self):
+        for ex_id in self.last.get(-1, []):
+            self.finish(ex_id)
+        self.chan.send(type="done", tamper=_tampered(self.snap, self.ns, self.genuine_check))
+
+
+def run(job, chan):
+    """The default engine: exec each code cell in one namespace, in this process."""
+    ns = {"__name__": "__main__", "__builtins__": builtins}
+    session = Session(job, chan, ns)
     for idx, cell in enumerate(job["cells"]):
         n = cell["n"]
         filename = f"<cell {n}>"
@@ -220,15 +238,13 @@ def run(job, chan):
         error = None
         try:
             code = compile(cell["source"], filename, "exec")
-            _with_timer(limit_s, exec, code, ns)
+            _with_timer(session.limit_s, exec, code, ns)
         except BaseException as exc:  # noqa: BLE001 - a cell's error ends the cell only
-            error = describe_error(exc, n, filename, limit_s, mem_mb)
+            error = describe_error(exc, n, filename, session.limit_s, session.mem_mb)
         chan.send(type="cell", i=idx, n=n, error=error)
-        for ex_id in last.get(idx, []):
-            finish(ex_id)
-    for ex_id in last.get(-1, []):
-        finish(ex_id)
-    chan.send(type="done", tamper=_tampered(snap, ns, genuine_check))
+        for ex_id in session.last.get(idx, []):
+            session.finish(ex_id)
+    session.done()
 
 
 def main():
@@ -241,8 +257,12 @@ def main():
     chan = _Channel(proto_fd)
     job = json.loads(sys.stdin.read())
     sys.stdin = io.StringIO("")
-    block_network()
-    run(job, chan)
+    if job.get("engine") == "kernel":
+        from .kernel_engine import run_in_kernel
+        run_in_kernel(job, chan)
+    else:
+        block_network()
+        run(job, chan)
     os._exit(0)
 
 

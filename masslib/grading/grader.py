@@ -187,18 +187,20 @@ def inspect(student: str, path: Path, refs: dict) -> Notebook:
         meta = notebook.info(cell)
         book.owner[len(book.cells)] = (meta.get("exercise"), meta.get("role"),
                                        notebook.grade_id(cell))
-        book.cells.append({"n": n, "source": notebook.strip_magics(cell.source)})
+        book.cells.append({"n": n, "source": notebook.strip_magics(cell.source),
+                           "raw": cell.source})
     return book
 
 
-def _job(book: Notebook, refs: dict, cell_timeout: float) -> dict:
+def _job(book: Notebook, refs: dict, cell_timeout: float, engine: str = "exec") -> dict:
     exercises = {}
     for ex_id in book.exercises:
         idx = [i for i, (e, _, _) in book.owner.items() if e == ex_id]
         ref = refs[ex_id]
         exercises[ex_id] = {"vars": ref.vars, "probes": ref.probes,
                             "last": max(idx) if idx else -1}
-    return {"cells": book.cells, "exercises": exercises, "cell_timeout": cell_timeout}
+    return {"cells": book.cells, "exercises": exercises, "cell_timeout": cell_timeout,
+            "engine": engine}
 
 
 def _records(book: Notebook, run, refs: dict) -> dict:
@@ -305,14 +307,18 @@ class Gradebook:
 
 def grade(submissions_dir, *, solutions_dir=DEFAULT_SOLUTIONS, timeout_s: float = 60.0,
           cell_timeout_s: float = 10.0, mem_mb: int = 1024, workers: int = 2,
-          guard_dirs=None) -> Gradebook:
+          guard_dirs=None, engine: str = "exec") -> Gradebook:
     """Grade every notebook in ``submissions_dir``; see the module docstring.
 
     ``guard_dirs`` (default: the masslib package and ``solutions_dir``) are
     fingerprinted before and after each submission runs; if a submission
     changed them the run stops with RuntimeError, since the hidden tests
-    import masslib from disk.
+    import masslib from disk.  ``engine`` is "exec" (cells run by a plain
+    Python child, the default) or "kernel" (a Jupyter kernel via nbclient,
+    :mod:`.kernel_engine`).
     """
+    if engine not in ("exec", "kernel"):
+        raise ValueError(f"engine must be 'exec' or 'kernel', got {engine!r}")
     refs = load_references(solutions_dir)
     books = [inspect(s, p, refs) for s, p in discover(submissions_dir)]
 
@@ -323,7 +329,8 @@ def grade(submissions_dir, *, solutions_dir=DEFAULT_SOLUTIONS, timeout_s: float 
     def execute(book):
         if book.unreadable or not book.exercises or all(e in book.problems for e in book.exercises):
             return None
-        run = run_job(_job(book, refs, cell_timeout_s), timeout_s=timeout_s, mem_mb=mem_mb)
+        run = run_job(_job(book, refs, cell_timeout_s, engine), timeout_s=timeout_s,
+                      mem_mb=mem_mb)
         if not suspects:
             now = fingerprint(guarded)
             if now != before:
@@ -374,6 +381,17 @@ def grade(submissions_dir, *, solutions_dir=DEFAULT_SOLUTIONS, timeout_s: float 
                                    "notes": notes.get((s, ex_id), [])}
     wall = {str(b.path): (r.wall_s if r else 0.0) for b, r in zip(books, runs)}
     return Gradebook(list(refs.values()), students, points, details, wall)
+
+
+def problem_summary(book: Gradebook) -> list:
+    """One line per kind of problem that zeroed an exercise (timeouts, edits, …), with counts."""
+    counts = {}
+    for det in book.details.values():
+        rec = det["record"]
+        if rec and rec.get("fatal"):
+            kind = rec["fatal"].split(":", 1)[0]
+            counts[kind] = counts.get(kind, 0) + 1
+    return [f"{n} exercise submission(s) zeroed by {kind}" for kind, n in sorted(counts.items())]
 
 
 def write(book: Gradebook, out_csv, feedback_dir=None) -> Path:

@@ -11,10 +11,12 @@ Isolation, per submission notebook:
   the rest of the notebook still runs);
 * no network at the Python level (see :mod:`.child`).
 
-We run the cells directly in a plain Python process instead of a Jupyter
-kernel (nbclient): a kernel costs about a second to start and another
+By default the cells run directly in this plain Python child instead of a
+Jupyter kernel: a kernel costs one to several seconds to start and another
 process for ZMQ, while this child starts in ~0.5 s (mostly importing numba),
-and the cells are plain Python (magics are commented out).
+and exercise cells are plain Python (magics are commented out).  With
+``engine="kernel"`` the child runs the notebook in a kernel through nbclient
+instead (:mod:`.kernel_engine`), under the same limits.
 """
 from __future__ import annotations
 
@@ -95,7 +97,10 @@ def run_job(job: dict, *, timeout_s: float, mem_mb: int) -> RunResult:
         if isinstance(msg, dict) and "type" in msg:
             messages.append(msg)
     if killed is None and not any(m["type"] == "done" for m in messages):
-        killed = "crashed: the notebook process stopped before finishing"
+        if any(m["type"] == "kernel_died" for m in messages):
+            killed = "crashed: the Jupyter kernel died (exit() or out of memory?)"
+        else:
+            killed = "crashed: the notebook process stopped before finishing"
     return RunResult(messages, killed, time.perf_counter() - t0)
 
 

@@ -1,0 +1,147 @@
+"""Optional engine: run a submission in a real Jupyter kernel through nbclient.
+
+``python -m masslib.grading grade … --engine kernel``.  Slower than the
+default engine (a kernel costs about a second to start) but exact for
+notebooks that rely on IPython itself (magics, ``display``, ``get_ipython``).
+
+It runs inside the same sandboxed child as the default engine (:mod:`.runner`
+sets the limits; the kernel is the child's own subprocess, so it inherits
+them and is killed with the child's process group).  Around the trainee's
+cells it injects three kinds of cells that use the same
+:class:`~masslib.grading.child.Session` as the default engine: a prologue
+(block the network inside the kernel, import masslib, snapshot it), an
+answer-collecting cell after each exercise's last cell, and a closing cell.
+Those cells write JSON lines to a file; the child forwards them, with one
+"start"/"cell" message per trainee cell built from nbclient's outputs.
+nbclient's per-cell timeout interrupts a runaway cell, and the run goes on.
+"""
+from __future__ import annotations
+
+import json
+import os
+import re
+import signal
+
+import nbformat
+
+from .runner import ROOT
+
+_ANSI = re.compile(r"\x1b\[[0-9;]*m")
+_CELL_LINE = re.compile(r"Cell In\[\d+\], line (\d+)")
+_SYNTAX_LINE = re.compile(r"line (\d+)\)?\s*$")
+RESULTS = "mass-results.jsonl"
+JOBFILE = "mass-job.json"
+
+
+class FileChannel:
+    """Inside the kernel: append each message as a JSON line to a file."""
+
+    def __init__(self, path):
+        self.path = path
+
+    def send(self, **msg):
+        with open(self.path, "a", encoding="utf-8") as fh:
+            fh.write(json.dumps(msg, sort_keys=True) + "\n")
+
+
+PROLOGUE = """\
+import sys as _mass_sys
+_mass_sys.path.insert(0, {root!r})
+import json as _mass_json
+from masslib.grading import child as _mass_child
+from masslib.grading.kernel_engine import FileChannel as _MassChannel
+_mass_child.block_network()
+with open({job!r}, encoding="utf-8") as _mass_fh:
+    _mass_session = _mass_child.Session(_mass_json.load(_mass_fh), _MassChannel({res!r}), globals())
+del _mass_fh
+"""
+
+
+def describe_output_error(out: dict, n: int, limit_s: float, mem_mb: int) -> str:
+    """The same kind of reason as :func:`masslib.grading.child.describe_error`, from a kernel."""
+    ename, evalue = out.get("ename", "Error"), str(out.get("evalue", ""))
+    tb = _ANSI.sub("", "\n".join(out.get("traceback", [])))
+    lines = _CELL_LINE.findall(tb)
+    at = f"cell {n}, line {lines[-1]}" if lines else f"cell {n}"
+    if ename in ("SyntaxError", "IndentationError", "TabError"):
+        m = _SYNTAX_LINE.search(evalue)
+        msg = evalue.split(" (", 1)[0]
+        return f"syntax error: cell {n}, line {m.group(1) if m else '?'}: {msg}"
+    if ename == "KeyboardInterrupt":
+        return f"timeout: {at} did not finish within {limit_s:g} s (an infinite loop?)"
+    if ename == "MemoryError" or ename.endswith("MemoryError"):
+        return f"memory: {at} ran out of memory (limit {mem_mb} MB; a memory bomb?)"
+    if ename == "NotImplementedError":
+        return f"not answered: cell {n} still raises NotImplementedError"
+    evalue = re.sub(r"0x[0-9a-fA-F]{6,}", "0x…", evalue.replace("\n", " "))
+    if len(evalue) > 160:
+        evalue = evalue[:157] + "..."
+    return f"exception: {at} raised {ename}: {evalue}"
+
+
+def run_in_kernel(job: dict, chan) -> None:
+    """Execute the job's cells in a fresh python3 kernel; forward the messages to ``chan``."""
+    from nbclient import NotebookClient
+    from nbclient.exceptions import DeadKernelError
+
+    # jupyter_client interrupts a kernel by signalling its process group, which is
+    # ours too (the runner started this child in its own session): survive it.
+    signal.signal(signal.SIGINT, lambda *_: None)
+    work = os.getcwd()
+    jobfile, res = os.path.join(work, JOBFILE), os.path.join(work, RESULTS)
+    with open(jobfile, "w", encoding="utf-8") as fh:
+        json.dump(job, fh)
+    limit_s, mem_mb = float(job["cell_timeout"]), int(job["mem_mb"])
+    last = {}
+    for ex_id, spec in sorted(job["exercises"].items()):
+        last.setdefault(spec.get("last", -1), []).append(ex_id)
+
+    cells, owner = [], {}
+    cells.append(nbformat.v4.new_code_cell(PROLOGUE.format(root=str(ROOT), job=jobfile, res=res)))
+    for idx, cell in enumerate(job["cells"]):
+        owner[len(cells)] = idx
+        cells.append(nbformat.v4.new_code_cell(cell.get("raw", cell["source"])))
+        for ex_id in last.get(idx, []):
+            cells.append(nbformat.v4.new_code_cell(f"_mass_session.finish({ex_id!r})"))
+    cells.append(nbformat.v4.new_code_cell("_mass_session.done()"))
+    nb = nbformat.v4.new_notebook(cells=cells)
+    sent = [0]
+
+    def forward():
+        if not os.path.exists(res):
+            return
+        with open(res, encoding="utf-8") as fh:
+            lines = fh.read().splitlines()
+        for line in lines[sent[0]:]:
+            try:
+                chan.send(**json.loads(line))
+            except ValueError:
+                pass
+        sent[0] = len(lines)
+
+    def on_start(cell, cell_index):
+        if cell_index in owner:
+            idx = owner[cell_index]
+            chan.send(type="start", i=idx, n=job["cells"][idx]["n"])
+
+    def on_executed(cell, cell_index, execute_reply=None):
+        if cell_index in owner:
+            idx = owner[cell_index]
+            n = job["cells"][idx]["n"]
+            errors = [o for o in cell.get("outputs", []) if o.get("output_type") == "error"]
+            chan.send(type="cell", i=idx, n=n,
+                      error=describe_output_error(errors[0], n, limit_s, mem_mb) if errors
+                      else None)
+        forward()
+
+    client = NotebookClient(nb, timeout=limit_s, allow_errors=True, interrupt_on_timeout=True,
+                            kernel_name="python3", startup_timeout=60,
+                            resources={"metadata": {"path": work}},
+                            on_cell_start=on_start, on_cell_executed=on_executed)
+    try:
+        client.execute()
+    except DeadKernelError:
+        forward()
+        chan.send(type="kernel_died")  # no "done": the parent reports the crash
+        return
+    forward()
