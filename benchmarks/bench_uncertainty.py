@@ -1,8 +1,9 @@
 """Benchmark: a 10,000-sample Monte Carlo study of the broadside (issue 7).  Target <= 20 s.
 
 Forward chain per sample: linear prediction of the separation state, one
-batch TRAJECT pass of both cars and a Gauss-Newton correction, a second
-(verification) pass, CRASH.  Inputs: masslib.uncertainty.broadside_inputs()
+batch TRAJECT pass of both cars; samples landing more than 0.25 ft from
+their rest positions get a Gauss-Newton correction and a second
+(verifying) pass; CRASH.  Inputs: masslib.uncertainty.broadside_inputs()
 (assumed allowances: mu per surface, C_mu, weights, headings, rest
 positions and headings, cornering stiffness).
 
@@ -22,14 +23,15 @@ def main(argv=None):
     t0 = time.perf_counter()
     res = u.run_study(n=n, seed=2026)
     total = time.perf_counter() - t0
+    runs = 2 * int(res.passes.sum())
     print(f"uncertainty study: {n} samples (seed 2026) in {total:.2f} s "
           f"({'OK' if (n >= 10000 and total <= 20.0) else 'check'} vs 10,000 in <= 20 s), "
-          f"{4 * n} TRAJECT runs + {2 * n} CRASH solutions")
+          f"{runs} TRAJECT runs + {runs // 2} CRASH solutions "
+          f"({int((res.passes == 2).sum())} samples needed the second pass)")
     for line in res.lines()[1:]:
         print(line)
-    bad = (~res.valid).sum()
-    print(f"  valid samples {int(res.valid.sum())}/{n}; {int(bad)} left out "
-          f"(re-aimed rest position more than 1 ft off, or a run not stopping)")
+    print(f"  valid samples {int(res.valid.sum())}/{n}; TRAJECT passes per sample: "
+          f"{dict(enumerate(res.passes.tolist().count(k) for k in range(4)))}")
     top = ", ".join(r[0] for r in res.tornado["rows"][:4])
     print(f"  largest one-at-a-time swings: {top}")
     print(f"  (load average {os.getloadavg()[0]:.2f} on {os.cpu_count()} cores)")

@@ -15,23 +15,31 @@ For every sample k:
 2. **Batch TRAJECT** (:mod:`masslib.batch`) runs both vehicles from the
    nominal separation state with the sample's vehicle and road data, giving
    rest positions r_k.
-3. **Re-aim by one linearised least-squares step.**  Rest positions are
-   data, not inputs of TRAJECT, so a changed rest position must become a
-   changed separation state.  The residuals are those of the automatic fit
+3. **Re-aim: a linearised re-fit.**  Rest positions are data, not inputs
+   of TRAJECT, so a changed rest position must become a changed separation
+   state.  The residuals are those of the automatic fit
    (:func:`masslib.fit.fit_broadside`): each vehicle's rest x, y and
    heading minus the sample's measured ones over their uncertainties
    (0.5 ft, 2 deg), and the impact-point condition (the CRASH impulse line
    through the impact point, 3 in on each moment arm, eq 4-13).  With J the
    8×6 Jacobian of these residuals with respect to the six separation
-   parameters at the nominal state (central differences, computed once),
-   the separation state of sample k is s_k = s_nominal − J⁺ r_k (J⁺ the
-   pseudo-inverse): one Gauss–Newton step of the fit, exact to first
-   order.  The rest positions alone leave the Chevrolet's yaw rate and
-   direction nearly undetermined; the impact-point rows fix that.  With
-   ``check=True`` a second batch run from s_k measures how far its rest
-   position still is from the sample's measured one (``miss_ft``); samples
-   missing by more than ``max_miss_ft`` are reported and left out of the
-   ranges.
+   parameters, and K their derivatives with respect to the physical inputs
+   (both at the nominal state by central differences, computed once), the
+   first guess is s₁ = s_nominal − J⁺ (K δinputs + R δrest) (J⁺ the
+   pseudo-inverse, R the rest-position rows): the fit, linearised.  The
+   rest positions alone leave the Chevrolet's yaw rate and direction
+   nearly undetermined; the impact-point rows fix that.
+   Batch TRAJECT runs every sample from s₁.  Samples whose runs land within
+   ``accept_ft`` (0.25 ft) of their rest positions are done; the others get
+   Gauss–Newton steps (with the nominal J) from their exact residuals, each
+   followed by a run, until they land (at most three passes).  A few
+   per cent of the samples, far out in the tails where the slide's
+   response is strongly non-linear (chiefly the Ford with high asphalt and
+   low grass friction), still miss by more than ``max_miss_ft``; they are
+   left out of the ranges and *reported*: :meth:`StudyResult.lines` names
+   the inputs in which they differ most, so the reader can judge the bias.  ``miss_ft`` is the distance of the final run's rest position from
+   the sample's; samples missing by more than ``max_miss_ft`` (1 ft) are
+   reported and left out of the ranges.
 4. **CRASH** (:func:`masslib.impact.solve_impact`, eqs 4-11 … 4-13) with
    the sample's masses, yaw inertias (scaled with the weight: the
    uniform-box estimate is proportional to mass) and headings.
@@ -468,22 +476,33 @@ def _clip(sep):
     return sep
 
 
-def forward(chain, s, *, check=True):
+def _take(s, inputs, idx):
+    """Samples ``idx`` of a sample dict and of the per-vehicle batch inputs."""
+    sub = {k: v[idx] for k, v in s.items()}
+    subin = [batch.BatchInputs({k: v[idx] for k, v in inp.arrays.items()}) for inp in inputs]
+    return sub, subin
+
+
+def forward(chain, s, *, check=True, accept_ft=0.25, max_passes=3):
     """The chain for sample arrays ``s`` (dict name → (n,) array).
 
-    1. linear prediction of the separation state from the input deviations
-       (``chain.input_jacobian`` and the rest-position rows);
-    2. one batch TRAJECT pass there, and a Gauss–Newton correction from its
-       exact residuals;
-    3. with ``check``, a second pass at the corrected state: its rest
-       positions give ``miss_ft``, its CRASH the impact speeds (without
-       ``check`` CRASH runs on the corrected state unverified).
+    1. linear prediction s₁ of the separation state from the input
+       deviations (``chain.input_jacobian`` and the rest-position rows);
+    2. one batch TRAJECT pass of both cars from s₁; its CRASH gives the
+       impact speeds of every sample whose runs land within ``accept_ft``
+       of the sample's rest positions;
+    3. the other samples get a Gauss–Newton correction from their exact
+       residuals, s₂ = s₁ − J⁺ r(s₁), and a further pass at s₂; this is
+       repeated for the samples still off, up to ``max_passes`` passes in
+       all.  The last pass of each sample gives ``miss_ft`` and, through
+       CRASH, its impact speeds.  Without ``check`` every sample gets one
+       correction and CRASH runs on s₂ unverified (``miss_ft`` NaN).
 
     Returns
     -------
     dict with ``impact_speed_mph`` (n, 2), ``separation`` (n, 2, 3),
-    ``miss_ft`` (n, 2) (NaN without ``check``), ``stopped`` (n, 2),
-    ``crash_ok`` (n,)
+    ``miss_ft`` (n, 2), ``stopped`` (n, 2), ``crash_ok`` (n,),
+    ``passes`` (n,) number of TRAJECT passes each sample needed
     """
     n = len(next(iter(s.values())))
     nom = chain.nominal_inputs
@@ -492,25 +511,38 @@ def forward(chain, s, *, check=True):
     r_lin = dphys @ chain.input_jacobian.T
     r_lin[:, :6] -= drest / np.tile(_W, 2)
     sep = _clip(chain.separation[None] - (chain.pinv @ r_lin.T).T.reshape(n, 2, 3))
-    r1, stopped, _, v, inputs = _residuals(chain, s, sep)
-    sep = _clip(sep - (chain.pinv @ np.nan_to_num(r1).T).T.reshape(n, 2, 3))
-    miss = np.full((n, 2), np.nan)
-    if check:
-        r2, stopped2, rest2, v, _ = _residuals(chain, s, sep, inputs)
-        stopped &= stopped2
-        for j in (0, 1):
-            miss[:, j] = np.hypot(rest2[:, j, 0] - s[f"rest_x_{j + 1}_ft"],
-                                  rest2[:, j, 1] - s[f"rest_y_{j + 1}_ft"])
-    else:
+    r1, stopped, rest1, v, inputs = _residuals(chain, s, sep)
+    miss = np.column_stack([np.hypot(rest1[:, j, 0] - s[f"rest_x_{j + 1}_ft"],
+                                     rest1[:, j, 1] - s[f"rest_y_{j + 1}_ft"]) for j in (0, 1)])
+    passes = np.ones(n, dtype=np.int64)
+    if not check:
+        sep = _clip(sep - (chain.pinv @ np.nan_to_num(r1).T).T.reshape(n, 2, 3))
         (m1, m2), (i1, i2) = _mass_props(chain, s)
-        v = np.full((n, 2), np.nan)
+        miss[:] = np.nan
         for k in range(n):
             imp = _arm_residuals(chain.case, sep[k], (m1[k], m2[k]), (i1[k], i2[k]),
                                  (s["heading_1_deg"][k], s["heading_2_deg"][k]))[1]
-            if imp is not None:
-                v[k] = imp.impact_speed_mph
+            v[k] = imp.impact_speed_mph if imp is not None else (np.nan, np.nan)
+    else:
+        r = r1
+        idx = np.flatnonzero(~(stopped.all(axis=1) & (miss.max(axis=1) <= accept_ft)))
+        r = r[idx]
+        while idx.size and passes[idx[0]] < max_passes:
+            sub, subin = _take(s, inputs, idx)
+            step = (chain.pinv @ np.nan_to_num(r).T).T
+            sep[idx] = _clip(sep[idx] - step.reshape(-1, 2, 3))
+            r, st2, rest2, v2, _ = _residuals(chain, sub, sep[idx], subin)
+            stopped[idx] = st2
+            v[idx] = v2
+            for j in (0, 1):
+                miss[idx, j] = np.hypot(rest2[:, j, 0] - sub[f"rest_x_{j + 1}_ft"],
+                                        rest2[:, j, 1] - sub[f"rest_y_{j + 1}_ft"])
+            passes[idx] += 1
+            keep = ~(st2.all(axis=1) & (miss[idx].max(axis=1) <= accept_ft))
+            idx, r = idx[keep], r[keep]
     ok = ~np.isnan(v).any(axis=1)
-    return dict(impact_speed_mph=v, separation=sep, miss_ft=miss, stopped=stopped, crash_ok=ok)
+    return dict(impact_speed_mph=v, separation=sep, miss_ft=miss, stopped=stopped, crash_ok=ok,
+                passes=passes)
 
 
 @dataclass
@@ -540,6 +572,7 @@ class StudyResult:
     seed: int
     chain: Chain = field(repr=False, default=None)
     tornado: dict = None
+    passes: np.ndarray = None
 
     @property
     def n(self):
@@ -584,7 +617,41 @@ class StudyResult:
             lo, mid, hi = self.range_mph(j)
             out.append(f"  {name}: impact speed {mid:.1f} mph, 5-95 % range {lo:.1f} … "
                        f"{hi:.1f} mph")
+        bad = ~self.valid
+        if bad.any():
+            out.append(f"  WARNING: {int(bad.sum())} samples ({100 * bad.mean():.1f} %) left out "
+                       f"of the ranges (the re-aimed runs did not land within 1 ft of the rest "
+                       f"positions, or did not stop); they differ most in "
+                       + "; ".join(f"{k} (mean {a:.4g} vs {b:.4g})"
+                                   for k, a, b in self.excluded_shift()[:2]))
+            if bad.mean() > 0.1:
+                out.append("  POOR: more than 10 % of the samples were left out: the linearised "
+                           "re-fit is not adequate for input spreads this wide, and the ranges "
+                           "above are NOT reliable (narrow the inputs, or fit each case with "
+                           "masslib.fit)")
         return out
+
+    @property
+    def reliable(self):
+        """False when more than 10 % of the samples had to be left out."""
+        return bool((~self.valid).mean() <= 0.1)
+
+    def excluded_shift(self):
+        """Inputs sorted by how much the left-out samples differ from the valid ones.
+
+        Returns a list of (name, mean over left-out, mean over valid), largest
+        standardised difference first.
+        """
+        bad = ~self.valid
+        if not bad.any() or not self.valid.any():
+            return []
+        rows = []
+        for k, x in self.samples.items():
+            sd = float(np.std(x))
+            if sd > 0:
+                a, b = float(x[bad].mean()), float(x[self.valid].mean())
+                rows.append((abs(a - b) / sd, k, a, b))
+        return [(k, a, b) for _, k, a, b in sorted(rows, reverse=True)]
 
     def __str__(self):
         return "\n".join(self.lines())
@@ -618,7 +685,9 @@ def run_study(distributions=None, n=1000, seed=0, *, case=None, check=True, max_
     seed : int
         Seed of ``numpy.random.default_rng``; same seed, same result.
     check : bool
-        Re-run each re-aimed sample to measure the linearisation miss.
+        Verify every sample by a run from its final separation state (the
+        default); without it every sample gets the Gauss–Newton step and
+        CRASH runs on it unverified.
     max_miss_ft : float
         Samples whose re-aimed rest position misses by more are invalid.
     tornado : bool
@@ -639,7 +708,7 @@ def run_study(distributions=None, n=1000, seed=0, *, case=None, check=True, max_
         valid &= np.nan_to_num(out["miss_ft"], nan=np.inf).max(axis=1) <= max_miss_ft
     res = StudyResult(samples=s, distributions=dists, impact_speed_mph=out["impact_speed_mph"],
                       separation=out["separation"], miss_ft=out["miss_ft"], valid=valid,
-                      seed=seed, chain=chain)
+                      seed=seed, chain=chain, passes=out["passes"])
     if tornado:
         res.tornado = tornado_data(chain, dists)
     return res

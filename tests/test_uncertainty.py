@@ -34,7 +34,7 @@ def test_nominal_inputs_reproduce_table_5_10(chain):
 
 
 def test_ranges_bracket_the_nominal_speeds(study):
-    assert study.valid.mean() > 0.8
+    assert study.valid.mean() > 0.9 and study.reliable
     lo, mid, hi = study.range_mph(0)
     assert lo < 68.2 < hi and hi - lo < 15.0
     lo, mid, hi = study.range_mph(1)
@@ -101,3 +101,14 @@ def test_bad_arguments_raise():
         u.run_study({"mu_asphalt": 0.75}, n=5)
     with pytest.raises(ValueError, match="Resample"):
         u.Resample(())
+
+
+def test_left_out_samples_are_reported(chain):
+    # wide friction ranges push some samples into the non-linear tails
+    d = u.broadside_inputs(mu_asphalt=u.Uniform(0.6, 0.9), mu_grass=u.Uniform(0.3, 0.6))
+    res = u.run_study(d, n=150, seed=3, chain=chain, tornado=False)
+    assert res.passes.min() >= 1 and res.passes.max() <= 3
+    assert (~res.valid).mean() > 0.1
+    assert "WARNING" in str(res) and "left out" in str(res) and "NOT reliable" in str(res)
+    assert not res.reliable
+    assert res.excluded_shift()[0][0] in ("mu_grass", "mu_asphalt")
