@@ -23,7 +23,6 @@ after a colon is detail, e.g. ``"measured: Table 5-5"``.
 """
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 
 from . import handcalc, validate

@@ -12,9 +12,9 @@ For every sample k:
 1. Draw the inputs: friction per surface μ, the velocity coefficient C_μ
    (eq 3-12), the vehicle weights, the pre-impact headings, the measured
    rest positions and headings, the cornering stiffnesses.
-2. **Batch TRAJECT** (:mod:`masslib.batch`) runs both vehicles from the
-   nominal separation state with the sample's vehicle and road data, giving
-   rest positions r_k.
+2. **Batch TRAJECT** (:mod:`masslib.batch`, fast kernel) runs both
+   vehicles with the sample's vehicle and road data from the separation
+   state found in step 3, giving rest positions r_k.
 3. **Re-aim: a linearised re-fit.**  Rest positions are data, not inputs
    of TRAJECT, so a changed rest position must become a changed separation
    state.  The residuals are those of the automatic fit
@@ -37,9 +37,9 @@ For every sample k:
    response is strongly non-linear (chiefly the Ford with high asphalt and
    low grass friction), still miss by more than ``max_miss_ft``; they are
    left out of the ranges and *reported*: :meth:`StudyResult.lines` names
-   the inputs in which they differ most, so the reader can judge the bias.  ``miss_ft`` is the distance of the final run's rest position from
-   the sample's; samples missing by more than ``max_miss_ft`` (1 ft) are
-   reported and left out of the ranges.
+   the inputs in which they differ most, so the reader can judge the bias.
+   ``miss_ft`` is the distance of the final run's rest position from the
+   sample's.
 4. **CRASH** (:func:`masslib.impact.solve_impact`, eqs 4-11 … 4-13) with
    the sample's masses, yaw inertias (scaled with the weight: the
    uniform-box estimate is proportional to mass) and headings.

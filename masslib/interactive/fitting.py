@@ -13,6 +13,7 @@ import numpy as np
 
 from .. import fit
 from ..examples import broadside
+from ..trajectory import simulate
 from .broadside import outside_legend, plot_run, plot_scene
 from .panel import Panel
 
@@ -26,8 +27,6 @@ def replay_run(case, hypothesis_fit, number):
         kw = dict(runs[j], **hypothesis_fit.overrides[j])
         veh = kw.pop("vehicle")
         s = it.separation[j]
-        from ..trajectory import simulate
-
         out.append(simulate(veh, speed_mph=s.speed_mph,
                             velocity_direction_deg=s.velocity_direction_deg,
                             yaw_rate_deg_s=s.yaw_rate_deg_s, **kw))
