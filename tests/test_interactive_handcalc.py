@@ -45,3 +45,19 @@ def test_set_moves_two_controls_with_one_redraw():
     panel.set(distance_ft=65.0, drag_factor=0.7)
     assert panel.updates == n + 1
     assert f"= {handcalc.skid_speed_mph(65.0, 0.7):.1f} mph" in panel.readout.value
+
+
+def test_stopping_panel_follows_traject_and_mu_slider_redraws():
+    # lesson 0: locked-wheel stop; TRAJECT with constant μ agrees with v²/(2μg) (eq 6-1)
+    from masslib.interactive.handcalc import build_stopping_panel
+    from masslib.vehicle import Vehicle
+
+    car = Vehicle.from_weight(name="sedan", weight_lbf=3500, a_in=50, b_in=58, tread_in=60,
+                              front_bumper_in=90, rear_bumper_in=100, width_in=72)
+    panel = build_stopping_panel(car)
+    assert f"<b>{handcalc.stopping_distance_ft(50.0, 0.75):.0f} ft</b>" in panel.readout.value
+    before = panel.png()
+    panel.controls["mu"].value = 0.45
+    assert panel.png() != before
+    d = handcalc.stopping_distance_ft(50.0, 0.45)
+    assert f"<b>{d:.0f} ft</b>" in panel.readout.value and f"{d:.0f}" == "186"

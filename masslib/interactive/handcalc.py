@@ -10,14 +10,18 @@ The panel takes a skid length and a drag factor and shows
 * how the speed falls along the skid: most of the speed is lost in the
   last few feet, because the distance still to go grows with speed squared.
 
-All physics comes from :mod:`masslib.handcalc`; this module only draws.
+:func:`build_stopping_panel` (lesson 0) runs TRAJECT for a locked-wheel stop
+from a range of speeds and compares it with the hand formula v²/(2μg).
+
+All physics comes from :mod:`masslib.handcalc` and :mod:`masslib.trajectory`;
+this module only draws.
 """
 from __future__ import annotations
 
 import ipywidgets as widgets
 import numpy as np
 
-from .. import handcalc
+from .. import handcalc, trajectory
 from ..units import SKID_CONSTANT_EXACT, SKID_CONSTANT_REPORT
 from .panel import Panel
 
@@ -42,7 +46,7 @@ def _draw(fig, distance_ft, drag_factor, constant):
     speeds = np.linspace(0.0, 80.0, 161)
     for label, f in REFERENCE_DRAG:
         ax1.plot(speeds, [handcalc.stopping_distance_ft(v, f) for v in speeds], "--", lw=1,
-                 label=label)
+                 label=label, zorder=3)  # on top, so it stays visible when f matches it
     ax1.plot(speeds, [handcalc.stopping_distance_ft(v, drag_factor) for v in speeds], "k-",
              lw=2, label=f"your f = {drag_factor:.2f}")
     ax1.plot([s0], [distance_ft], "ro", label=f"{distance_ft:.0f} ft → {s0:.1f} mph")
@@ -100,3 +104,57 @@ def build_skid_panel(distance_ft=86.4, drag_factor=0.75, constant=SKID_CONSTANT_
             value=float(constant), description="constant"),
     }
     return Panel(controls, _draw, figsize=(9.0, 3.8))
+
+
+#: Start-of-skid speeds of the lesson 0 stopping-distance chart, mph.
+STOP_SPEEDS_MPH = tuple(range(5, 71, 5))
+
+
+def _draw_stopping(fig, vehicle, mu, readout_speed_mph):
+    speeds = np.array(STOP_SPEEDS_MPH, dtype=float)
+    runs = [trajectory.simulate(vehicle, speed_mph=s, heading_deg=0.0, tractive_effort_pct=-100.0,
+                                mu=mu) for s in speeds]
+    dist = np.array([r.distance_ft for r in runs])
+    fine = np.linspace(0.0, speeds[-1], 141)
+    ax = fig.add_subplot()
+    ax.plot(fine, [handcalc.stopping_distance_ft(v, mu) for v in fine], "k-", lw=1,
+            label="hand formula v²/(2μg)")
+    ax.plot(speeds, dist, "o", color="C0", label=f"TRAJECT, all wheels locked, μ = {mu:.2f}")
+    ax.set_xlabel("speed at the start of the skid (mph)")
+    ax.set_ylabel("stopping distance (ft)")
+    ax.set_title(f"Locked-wheel stop of the {vehicle.name} on a level road")
+    ax.set_xlim(0, speeds[-1] + 2)
+    ax.set_ylim(0, None)
+    ax.grid(True, alpha=0.3)
+    ax.legend(fontsize=8, loc="upper left")
+    fig.tight_layout()
+    d = dist[int(np.argmin(np.abs(speeds - readout_speed_mph)))]
+    return (f"At {readout_speed_mph:.0f} mph the car needs <b>{d:.0f} ft</b> to stop with "
+            f"μ = {mu:.2f} (hand formula: {handcalc.stopping_distance_ft(readout_speed_mph, mu):.0f} ft).")
+
+
+def build_stopping_panel(vehicle, *, mu=0.75, readout_speed_mph=50.0) -> Panel:
+    """A μ slider and the stopping distance of a locked-wheel stop against speed (lesson 0).
+
+    Each redraw runs :func:`masslib.trajectory.simulate` with all four wheels
+    locked (tractive effort −100 %) from every speed in :data:`STOP_SPEEDS_MPH`
+    and draws the hand formula v²/(2μg) (eq 6-1 solved for distance) beside it.
+
+    Parameters
+    ----------
+    vehicle : Vehicle
+        The car that skids.
+    mu : float
+        Initial friction coefficient (0.2 … 1.0).
+    readout_speed_mph : float
+        The speed (one of :data:`STOP_SPEEDS_MPH`) whose distance the read-out quotes, mph.
+
+    Returns
+    -------
+    Panel
+        ``panel.controls`` holds ``mu``.
+    """
+    controls = {"mu": widgets.FloatSlider(value=mu, min=0.2, max=1.0, step=0.05,
+                                          description="μ", continuous_update=False)}
+    return Panel(controls, lambda fig, mu: _draw_stopping(fig, vehicle, mu, readout_speed_mph),
+                 figsize=(7.0, 4.0))

@@ -141,7 +141,7 @@ def _plot_incidence(ax, unknown, angular):
     ax.imshow(grid, cmap="Oranges", vmin=0, vmax=1.6, aspect="auto")
     ax.set_yticks(range(len(rows)), [f"eq {r}" for r in rows], fontsize=7)
     ax.set_xticks(range(len(cols)), [C.VARIABLES[n][0] for n in cols], fontsize=8)
-    ax.set_xlabel("definite unknowns")
+    ax.set_xlabel("the unknowns you marked")
     ax.set_title(f"{len(cols)} unknowns × {len(rows)} equations\n(shaded: unknown appears "
                  f"in equation)", fontsize=9)
 

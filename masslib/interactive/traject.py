@@ -93,11 +93,19 @@ def _draw(fig, vehicle, speed_mph, steer_deg, brake_pct, lock_rf, lock_lf, lock_
     axc.set_ylabel("F_C (lbf)\n+ forward")
     axl.set_ylabel("F_L (lbf)\n+ to wheel's left")
     axl.set_xlabel("time (s)")
-    axc.set_title("per-wheel tire forces", fontsize=9)
-    for a in (axc, axl):
+    axc.set_title("per-wheel tire forces (RF, LF: front; RR, LR: rear)", fontsize=9)
+    for a, f in ((axc, t.wheel_fc_lbf[:n]), (axl, t.wheel_fl_lbf[:n])):
         a.grid(alpha=0.3)
         a.axhline(0, color="0.6", lw=0.6)
-    axc.legend(fontsize=7, ncol=4, loc="best")
+        # a force that stays at zero (e.g. F_L of a straight slide) would otherwise be
+        # auto-scaled to round-off noise (1e-21 lbf); keep at least ±50 lbf in view
+        lo, hi = float(np.min(f, initial=0.0)), float(np.max(f, initial=0.0))
+        if hi - lo < 100.0:
+            mid = 0.5 * (hi + lo)
+            a.set_ylim(mid - 50.0, mid + 50.0)
+        a.ticklabel_format(axis="y", useOffset=False, style="plain")
+    axc.legend(fontsize=7, ncol=1, loc="upper left", bbox_to_anchor=(1.01, 1.0),
+               title="wheel", title_fontsize=7)
     fig.tight_layout()
     if t.stopped:
         state = (f"<b>at rest after {t.rest_time_s:.2f} s, path {t.distance_ft:.1f} ft</b>, "
