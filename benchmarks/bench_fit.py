@@ -27,7 +27,7 @@ def main():
           f"mean {sum(times) / 3:.2f} s ({'OK' if min(times) <= 2.0 else 'TOO SLOW'} vs 2 s)")
     for label, f in res.fits.items():
         print(f"  {label:26s} model evaluations {f.nfev:3d}, Jacobians {f.njev:3d}, "
-              f"TRAJECT runs {2 * f.runs:4d}, largest residual {f.max_sigma:7.2f} sigma")
+              f"TRAJECT runs {f.runs:4d}, largest residual {f.max_sigma:7.2f} sigma")
     for j in (0, 1):
         miss = math.hypot(best.rest_ft[j][0] - case.scene.rest_ft[j][0],
                           best.rest_ft[j][1] - case.scene.rest_ft[j][1])

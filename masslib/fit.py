@@ -180,11 +180,7 @@ class HypothesisFit:
     njev: int
     stopped: tuple
     notes: list = field(default_factory=list)
-
-    @property
-    def runs(self) -> int:
-        """TRAJECT runs spent (per vehicle): evaluations plus finite-difference runs."""
-        return self.nfev + 3 * self.njev
+    runs: int = 0
 
     def lines(self):
         out = [f"hypothesis: {self.label}  ->  {'FITS' if self.good else 'does not fit'} "
@@ -256,6 +252,7 @@ class _Problem:
         self.iterations = []
         self.last_impact = None
         self.last_h = None
+        self.n_runs = 0
 
     def _simulate(self, jobs):
         """jobs: list of (vehicle index, 3 parameters) → batch result, one variant per job."""
@@ -266,6 +263,7 @@ class _Problem:
                      yaw_rate_deg_s=float(p[2]))
             variants.append(v)
         inputs = batch.prepare_batch(None, variants)
+        self.n_runs += len(variants)
         cap = np.ceil(self.max_slide_s / inputs.arrays["dt"] - 1e-9).astype(np.int64)
         inputs.arrays["max_steps"] = np.minimum(inputs.arrays["max_steps"], cap)
         return batch.run(inputs)
@@ -571,7 +569,8 @@ def _summarise(label, over, prob, sol, lo, hi, good_sigma):
         miss_ft=miss, miss_heading_deg=dh, residuals=r, max_sigma=max_sigma,
         good=bool(max_sigma <= good_sigma and all(stopped)), param_sd=sd,
         moment_arm_in=prob.last_h, impact=prob.last_impact, iterations=prob.iterations,
-        nfev=int(sol.nfev), njev=int(sol.njev or 0), stopped=stopped, notes=notes)
+        nfev=int(sol.nfev), njev=int(sol.njev or 0), stopped=stopped, notes=notes,
+        runs=prob.n_runs)
 
 
 def _verdict(fits, measured, elapsed):

@@ -61,6 +61,9 @@ def test_fit_records_its_iterations(broadside_fit):
     assert its[0].separation[0].speed_mph == pytest.approx(44.0, abs=0.1)
     assert its[-1].cost < 1e-2 * its[0].cost
     assert len(its[0].rest_ft) == 2
+    # every TRAJECT run is counted: 2 per evaluation, 2 + 6 per finite-difference Jacobian
+    best = broadside_fit.best
+    assert best.runs == 2 * len(its) + 8 * best.njev
 
 
 def test_zero_yaw_cold_start_lands_on_the_other_branch():
