@@ -441,6 +441,9 @@ def run(inputs: BatchInputs, *, histories: bool = False, kernel: str = "engine")
     histories : bool
         Also return the full :class:`~masslib.trajectory.Trajectory` of each
         variant (runs the single-run engine per variant; slower, for plots).
+        Called through :func:`simulate_batch` the trajectories carry their
+        vehicles; called directly, ``Trajectory.vehicle`` is a stand-in
+        holding only the mass and yaw inertia (enough for the energy).
     kernel : {"fast", "engine"}
         ``"engine"`` calls the single-run engine's own compiled state
         equation (``_engine.rhs``) and is bit-for-bit identical to
