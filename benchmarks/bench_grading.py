@@ -1,6 +1,6 @@
 """Benchmark of the autograder: 30 submitted notebooks, two at a time.
 
-Run: ``python benchmarks/bench_grading.py [--n 30] [--workers 2]``
+Run: ``python benchmarks/bench_grading.py [--n 30] [--workers 2] [--engine exec|kernel]``
 
 The class: every instructor solution (full marks), every blank student
 notebook (zero) and wrong-answer copies, cycled up to ``--n`` notebooks,
@@ -40,6 +40,7 @@ def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--n", type=int, default=30)
     ap.add_argument("--workers", type=int, default=2)
+    ap.add_argument("--engine", choices=("exec", "kernel"), default="exec")
     args = ap.parse_args(argv)
     with tempfile.TemporaryDirectory() as tmp:
         subs = Path(tmp) / "subs"
@@ -47,12 +48,13 @@ def main(argv=None) -> int:
         make_class(subs, args.n)
         t0 = time.perf_counter()
         # guard only files nobody else edits during a benchmark (the CLI guards all of masslib)
-        book = grader.grade(subs, workers=args.workers,
+        book = grader.grade(subs, workers=args.workers, engine=args.engine,
                             guard_dirs=[ROOT / "masslib" / "grading", ROOT / "solutions"])
         grader.write(book, Path(tmp) / "gradebook.csv")
         total = time.perf_counter() - t0
     walls = sorted(book.wall_s.values())
-    print(f"submissions graded:            {len(walls)} (workers={args.workers})")
+    print(f"submissions graded:            {len(walls)} (workers={args.workers}, "
+          f"engine={args.engine})")
     print(f"per-submission median:         {statistics.median(walls):.2f} s"
           f"   (max {walls[-1]:.2f} s, min {walls[0]:.2f} s)")
     print(f"total for {len(walls)} submissions:      {total:.1f} s"

@@ -23,6 +23,7 @@ from __future__ import annotations
 import json
 import os
 import resource
+import selectors
 import signal
 import subprocess
 import sys
@@ -71,16 +72,36 @@ def run_job(job: dict, *, timeout_s: float, mem_mb: int) -> RunResult:
             stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=subprocess.DEVNULL,
             cwd=work, env=env, start_new_session=True,
             preexec_fn=_limits(mem_mb, int(timeout_s) + 1))
-        killed = None
+        killed, out, done = None, b"", False
         try:
-            out, _ = proc.communicate(json.dumps(job).encode(), timeout=timeout_s)
-        except subprocess.TimeoutExpired:
-            _kill(proc)
-            out, _ = proc.communicate()
-            killed = f"killed: the notebook did not finish within the {timeout_s:g} s wall-clock limit"
-        finally:
-            _kill(proc)
-        if killed is None and proc.returncode != 0:
+            proc.stdin.write(json.dumps(job).encode())
+            proc.stdin.close()
+        except BrokenPipeError:
+            pass
+        deadline = time.monotonic() + timeout_s
+        with selectors.DefaultSelector() as sel:
+            sel.register(proc.stdout, selectors.EVENT_READ)
+            while True:
+                left = deadline - time.monotonic()
+                if left <= 0:
+                    killed = (f"killed: the notebook did not finish within the {timeout_s:g} s "
+                              "wall-clock limit")
+                    break
+                if not sel.select(timeout=min(left, 1.0)):
+                    continue
+                chunk = os.read(proc.stdout.fileno(), 65536)
+                if not chunk:
+                    break
+                out += chunk
+                # once "done" has arrived nothing more is needed (a kernel may be slow to stop)
+                mark = out.rfind(b'"type": "done"', max(0, len(out) - len(chunk) - 64))
+                if mark >= 0 and b"\n" in out[mark:]:
+                    done = True
+                    break
+        _kill(proc)
+        proc.wait()
+        proc.stdout.close()
+        if killed is None and not done and proc.returncode != 0:
             rc = proc.returncode
             if rc in (-signal.SIGKILL, -signal.SIGXCPU):
                 killed = "killed: the notebook used more CPU time than allowed"
