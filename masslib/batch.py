@@ -34,6 +34,12 @@ How it is built
   rule's decision then hangs on the last bit), which is why ``"engine"``
   is the default.  The fit and the Monte Carlo study use ``"fast"``.
 
+The batch kernel is cached by numba like the single-run engine and calls
+``_engine.rhs``, ``_engine.wheel_zone`` and ``tire.friction_table_mu``:
+numba does not notice edits to those callees, so after changing one delete
+``masslib/__pycache__/*.nbi`` and ``*.nbc`` (and keep :func:`_rhs_fast` in
+step with ``tire.tire_core``; tests/test_batch.py compares them).
+
 Results agree with :func:`masslib.trajectory.simulate` to rounding
 (tests/test_batch.py checks 1e-9 relative).
 """
