@@ -50,26 +50,27 @@ def main(argv=None):
     print(f"  prepare (checks + stacking, shared by both kernels) {prep:6.2f} s")
     totals = {}
     for kernel in ("engine", "fast"):
-        t1 = time.perf_counter()
+        t1, c1 = time.perf_counter(), time.process_time()
         res = batch.run(inputs, kernel=kernel)
-        t2 = time.perf_counter()
+        t2, c2 = time.perf_counter(), time.process_time()
         total = prep + t2 - t1
         totals[kernel] = total
         print(f"  kernel={kernel!r:9s} integrate {t2 - t1:6.2f} s, total {total:6.2f} s  ->  "
               f"{n / total:8.0f} runs/s "
               f"({'OK' if (n >= 10000 and total <= 10.0) else 'check'} vs >= 10,000 runs in "
-              f"<= 10 s); stopped {int(res.stopped.sum())}/{n}")
+              f"<= 10 s); stopped {int(res.stopped.sum())}/{n}; integrate CPU {c2 - c1:.2f} s "
+              f"(all threads)")
     m = min(n, 1000)
-    t3 = time.perf_counter()
+    t3, c3 = time.perf_counter(), time.process_time()
     for v in var[:m]:
         v = dict(v)
         veh = v.pop("vehicle")
         from masslib.trajectory import simulate
         simulate(veh, **v)
-    t4 = time.perf_counter()
+    t4, c4 = time.perf_counter(), time.process_time()
     single = (t4 - t3) / m
     print(f"  loop over masslib.trajectory.simulate: {m} runs in {t4 - t3:.2f} s  ->  "
-          f"{1.0 / single:8.0f} runs/s")
+          f"{1.0 / single:8.0f} runs/s (CPU {1e3 * (c4 - c3) / m:.2f} ms per run)")
     for kernel, total in totals.items():
         print(f"  speed-up of the batch (kernel={kernel!r}) over the single-run loop: "
               f"{single * n / total:5.1f}x")

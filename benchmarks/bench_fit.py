@@ -18,13 +18,16 @@ def main():
     case = broadside()
     fit.fit_broadside(case)  # compile / load the numba cache
     times = []
+    c0 = time.process_time()
     for _ in range(3):
         t0 = time.perf_counter()
         res = fit.fit_broadside(case)
         times.append(time.perf_counter() - t0)
+    cpu = (time.process_time() - c0) / 3
     best = res.best
     print(f"broadside fit from a cold start (2 hypotheses): best of 3 {min(times):.2f} s, "
-          f"mean {sum(times) / 3:.2f} s ({'OK' if min(times) <= 2.0 else 'TOO SLOW'} vs 2 s)")
+          f"mean {sum(times) / 3:.2f} s ({'OK' if min(times) <= 2.0 else 'TOO SLOW'} vs 2 s); "
+          f"CPU {cpu:.2f} s per fit")
     for label, f in res.fits.items():
         print(f"  {label:26s} model evaluations {f.nfev:3d}, Jacobians {f.njev:3d}, "
               f"TRAJECT runs {f.runs:4d}, largest residual {f.max_sigma:7.2f} sigma")
