@@ -514,7 +514,7 @@ def test_kernel_engine_grades_like_the_default_engine(tmp_path):
     (subs / "blank__ex12.ipynb").write_bytes((EXERCISES / "ex12_weight_mass.ipynb").read_bytes())
     (subs / "loop__ex12.ipynb").write_text(make_bad_submission(_fixture("infinite_loop")),
                                            encoding="utf-8")
-    book = grader.grade(subs, timeout_s=40.0, cell_timeout_s=3.0, guard_dirs=GUARD,
+    book = grader.grade(subs, timeout_s=120.0, cell_timeout_s=3.0, guard_dirs=GUARD,
                         engine="kernel")
     fb = grader.write(book, tmp_path / "gb.csv")
     assert book.points[("ref", "ex12")] == 4 and book.points[("ref", "ex01")] == 6
@@ -522,3 +522,22 @@ def test_kernel_engine_grades_like_the_default_engine(tmp_path):
     assert "still raises NotImplementedError" in (fb / "blank.txt").read_text(encoding="utf-8")
     assert "timeout: cell 4, line 1 did not finish within 3 s" in (
         fb / "loop.txt").read_text(encoding="utf-8")
+
+
+def test_network_is_blocked_below_python_when_the_system_allows(tmp_path):
+    from masslib.grading import runner
+
+    # a fresh import of the C module brings back the original socket type: this bypasses
+    # the Python-level block
+    code = ("import sys\ndel sys.modules['_socket']\nimport _socket\nreal = _socket.socket\n"
+            "try:\n    s = real(2, 1)\n    s.settimeout(1)\n"
+            "    s.connect(('192.0.2.1', 80))\n    outcome = 'connected'\n"
+            "except Exception as exc:\n"
+            "    outcome = f'{type(exc).__name__}:{getattr(exc, \"errno\", None)}'\n")
+    job = {"cells": [{"n": 1, "source": code}], "cell_timeout": 5.0,
+           "exercises": {"ex12": {"vars": ["outcome"], "probes": {}, "last": 0}}}
+    res = runner.run_job(job, timeout_s=20.0, mem_mb=1024)
+    answers = next(m for m in res.messages if m["type"] == "answers")["answers"]
+    assert answers["outcome"] != "connected"
+    if runner.network_isolation() == "namespace":
+        assert answers["outcome"] == "OSError:101", answers  # ENETUNREACH: no interface at all

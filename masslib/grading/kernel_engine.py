@@ -31,6 +31,8 @@ _CELL_LINE = re.compile(r"Cell In\[\d+\], line (\d+)")
 _SYNTAX_LINE = re.compile(r"line (\d+)\)?\s*$")
 RESULTS = "mass-results.jsonl"
 JOBFILE = "mass-job.json"
+#: Time allowed to the injected cells (importing masslib, probe calls), s.
+INJECTED_TIMEOUT_S = 120.0
 
 
 class FileChannel:
@@ -97,13 +99,18 @@ def run_in_kernel(job: dict, chan) -> None:
         last.setdefault(spec.get("last", -1), []).append(ex_id)
 
     cells, owner = [], {}
-    cells.append(nbformat.v4.new_code_cell(PROLOGUE.format(root=str(ROOT), job=jobfile, res=res)))
+
+    def injected(source):
+        # our own cells (imports, probes) are not held to the trainee's per-cell limit
+        return nbformat.v4.new_code_cell(source, metadata={"mass_injected": True})
+
+    cells.append(injected(PROLOGUE.format(root=str(ROOT), job=jobfile, res=res)))
     for idx, cell in enumerate(job["cells"]):
         owner[len(cells)] = idx
         cells.append(nbformat.v4.new_code_cell(cell.get("raw", cell["source"])))
         for ex_id in last.get(idx, []):
-            cells.append(nbformat.v4.new_code_cell(f"_mass_session.finish({ex_id!r})"))
-    cells.append(nbformat.v4.new_code_cell("_mass_session.done()"))
+            cells.append(injected(f"_mass_session.finish({ex_id!r})"))
+    cells.append(injected("_mass_session.done()"))
     nb = nbformat.v4.new_notebook(cells=cells)
     sent = [0]
 
@@ -134,7 +141,11 @@ def run_in_kernel(job: dict, chan) -> None:
                       else None)
         forward()
 
-    client = NotebookClient(nb, timeout=limit_s, allow_errors=True, interrupt_on_timeout=True,
+    def timeout_for(cell):
+        return INJECTED_TIMEOUT_S if cell.metadata.get("mass_injected") else limit_s
+
+    client = NotebookClient(nb, timeout=limit_s, timeout_func=timeout_for, allow_errors=True,
+                            interrupt_on_timeout=True,
                             kernel_name="python3", startup_timeout=60,
                             resources={"metadata": {"path": work}},
                             on_cell_start=on_start, on_cell_executed=on_executed)

@@ -9,7 +9,9 @@ Isolation, per submission notebook:
 * a wall-clock timeout: the whole process group is killed when it expires;
   inside, each cell also has its own timer (an infinite loop fails its cell,
   the rest of the notebook still runs);
-* no network at the Python level (see :mod:`.child`).
+* no network: an empty network namespace (``unshare -rn``) where the system
+  allows it (:func:`network_isolation`), and in any case the Python-level
+  block of :mod:`.child`.
 
 By default the cells run directly in this plain Python child instead of a
 Jupyter kernel: a kernel costs one to several seconds to start and another
@@ -24,6 +26,7 @@ import json
 import os
 import resource
 import selectors
+import shutil
 import signal
 import subprocess
 import sys
@@ -44,6 +47,32 @@ class RunResult:
     messages: list = field(default_factory=list)
     killed: str | None = None
     wall_s: float = 0.0
+
+
+_NETNS = {}
+
+
+def network_isolation() -> str:
+    """"namespace" when the child can run in an empty network namespace, else "python".
+
+    With ``unshare -rn`` (util-linux; needs unprivileged user namespaces or
+    root) the child has no network interface at all.  Without it, only the
+    Python-level block of :mod:`.child` applies.  Probed once per process;
+    ``MASSLIB_GRADING_NETNS=0`` turns the namespace off.
+    """
+    if "mode" not in _NETNS:
+        mode = "python"
+        exe = shutil.which("unshare")
+        if exe and os.environ.get("MASSLIB_GRADING_NETNS", "1") != "0":
+            try:
+                ok = subprocess.run([exe, "-rn", sys.executable, "-c", "pass"],
+                                    capture_output=True, timeout=20).returncode == 0
+            except (OSError, subprocess.TimeoutExpired):
+                ok = False
+            if ok:
+                mode = "namespace"
+        _NETNS["mode"], _NETNS["exe"] = mode, exe
+    return _NETNS["mode"]
 
 
 def _limits(mem_mb, cpu_s):
@@ -67,8 +96,12 @@ def run_job(job: dict, *, timeout_s: float, mem_mb: int) -> RunResult:
         for keep in ("NUMBA_CACHE_DIR", "SYSTEMROOT"):
             if keep in os.environ:
                 env[keep] = os.environ[keep]
+        cmd = [sys.executable, "-I", "-c", _BOOT.format(root=str(ROOT))]
+        # a kernel talks to its client over loopback TCP, which an empty namespace lacks
+        if job.get("engine") != "kernel" and network_isolation() == "namespace":
+            cmd = [_NETNS["exe"], "-rn"] + cmd
         proc = subprocess.Popen(
-            [sys.executable, "-I", "-c", _BOOT.format(root=str(ROOT))],
+            cmd,
             stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=subprocess.DEVNULL,
             cwd=work, env=env, start_new_session=True,
             preexec_fn=_limits(mem_mb, int(timeout_s) + 1))
