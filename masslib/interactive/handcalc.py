@@ -154,7 +154,9 @@ def build_stopping_panel(vehicle, *, mu=0.75, readout_speed_mph=50.0) -> Panel:
     Panel
         ``panel.controls`` holds ``mu``.
     """
+    # continuous_update stays on (the default): a redraw is cheap (about 0.2 s), and the
+    # real-browser test moves this slider with the keyboard
     controls = {"mu": widgets.FloatSlider(value=mu, min=0.2, max=1.0, step=0.05,
-                                          description="μ", continuous_update=False)}
+                                          description="μ")}
     return Panel(controls, lambda fig, mu: _draw_stopping(fig, vehicle, mu, readout_speed_mph),
                  figsize=(7.0, 4.0))
