@@ -30,7 +30,8 @@ def main(argv=None) -> int:
     g.add_argument("--solutions", default=str(ROOT / "solutions"))
     g.add_argument("--timeout", type=float, default=60.0, help="wall clock per notebook, s")
     g.add_argument("--cell-timeout", type=float, default=10.0, help="per cell, s")
-    g.add_argument("--memory-mb", type=int, default=1024, help="address-space limit, MB")
+    g.add_argument("--memory-mb", type=int, default=None,
+                   help="address-space limit, MB (default 1024; 2048 with --engine kernel)")
     g.add_argument("--workers", type=int, default=2)
     g.add_argument("--engine", choices=("exec", "kernel"), default="exec",
                    help="exec: cells run in a plain Python child (fast, default); "

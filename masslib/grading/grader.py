@@ -305,20 +305,27 @@ class Gradebook:
         return buf.getvalue()
 
 
+#: Address-space limit per engine, MB: a Jupyter kernel (ZMQ, threads, IPython) needs more
+#: virtual memory than a plain child before the notebook allocates anything.
+DEFAULT_MEM_MB = {"exec": 1024, "kernel": 2048}
+
+
 def grade(submissions_dir, *, solutions_dir=DEFAULT_SOLUTIONS, timeout_s: float = 60.0,
-          cell_timeout_s: float = 10.0, mem_mb: int = 1024, workers: int = 2,
+          cell_timeout_s: float = 10.0, mem_mb: int | None = None, workers: int = 2,
           guard_dirs=None, engine: str = "exec") -> Gradebook:
     """Grade every notebook in ``submissions_dir``; see the module docstring.
 
     ``guard_dirs`` (default: the masslib package and ``solutions_dir``) are
     fingerprinted before and after each submission runs; if a submission
     changed them the run stops with RuntimeError, since the hidden tests
-    import masslib from disk.  ``engine`` is "exec" (cells run by a plain
+    import masslib from disk.  ``mem_mb`` defaults to :data:`DEFAULT_MEM_MB` for the
+    engine.  ``engine`` is "exec" (cells run by a plain
     Python child, the default) or "kernel" (a Jupyter kernel via nbclient,
     :mod:`.kernel_engine`).
     """
     if engine not in ("exec", "kernel"):
         raise ValueError(f"engine must be 'exec' or 'kernel', got {engine!r}")
+    mem_mb = DEFAULT_MEM_MB[engine] if mem_mb is None else int(mem_mb)
     refs = load_references(solutions_dir)
     books = [inspect(s, p, refs) for s, p in discover(submissions_dir)]
 
