@@ -31,6 +31,15 @@ CHROMIUM_ARGS = ["--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-
                  "--disable-dev-shm-usage"]
 
 
+KERNEL_READY = """() => {
+  const w = window.jupyterapp.shell.currentWidget;
+  const k = w && w.sessionContext && w.sessionContext.session && w.sessionContext.session.kernel;
+  return !!(k && w.sessionContext.isReady && k.connectionStatus === 'connected' && k.status === 'idle');
+}"""
+CELLS_RAN = """() => Array.from(document.querySelectorAll('.jp-InputPrompt'))
+  .some(e => /\\[[0-9*]+\\]/.test(e.textContent))"""
+
+
 def _missing():
     try:
         import playwright  # noqa: F401
@@ -90,6 +99,7 @@ def test_lesson_slider_changes_plot_in_real_browser(jupyter):
         if os.environ.get("CI") == "true":
             pytest.fail(f"browser test cannot run in CI: {why}")
         pytest.skip(why)
+    from playwright.sync_api import TimeoutError as PlaywrightTimeout
     from playwright.sync_api import sync_playwright
 
     base, token = jupyter
@@ -101,12 +111,18 @@ def test_lesson_slider_changes_plot_in_real_browser(jupyter):
             page.goto(f"{base}/lab/tree/{LESSON}?token={token}", timeout=120_000)
             page.wait_for_selector(".jp-NotebookPanel", timeout=120_000)
             page.wait_for_function("window.jupyterapp !== undefined", timeout=60_000)
-            # wait for the kernel, then run every cell
-            page.wait_for_selector(".jp-Notebook-ExecutionIndicator[data-status='idle']",
-                                   timeout=120_000)
-            page.evaluate("window.jupyterapp.commands.execute('notebook:run-all-cells')")
+            # wait until the notebook's kernel is connected and idle: a "run all"
+            # sent before that is silently dropped
+            page.wait_for_function(KERNEL_READY, timeout=120_000)
             slider = page.locator(".widget-hslider").first
-            slider.wait_for(timeout=180_000)
+            for _attempt in range(3):
+                page.evaluate("window.jupyterapp.commands.execute('notebook:run-all-cells')")
+                try:
+                    page.wait_for_function(CELLS_RAN, timeout=30_000)
+                    break
+                except PlaywrightTimeout:
+                    continue
+            slider.wait_for(timeout=120_000)
             image = page.locator("img.widget-image").first
             image.wait_for(timeout=60_000)
             image.scroll_into_view_if_needed()
