@@ -5,6 +5,7 @@ Commands
 broadside    the report's broadside case, report values beside masslib's
 skidtest     the emulated June 1982 skid-test series (chapter VI)
 workstation  replay a MASS workstation session (chapter V)
+grading      graded exercises: grade, build, bundle (also python -m masslib.grading)
 """
 from __future__ import annotations
 
@@ -15,6 +16,7 @@ COMMANDS = {
     "broadside": ("masslib.examples.broadside_cli", "the report's broadside case (Tables 5-5 … 5-10)"),
     "skidtest": ("masslib.skid_cli", "emulated skid tests, Table 6-2 style (chapter VI)"),
     "workstation": ("masslib.workstation_cli", "replay a workstation session (chapter V)"),
+    "grading": ("masslib.grading.__main__", "graded exercises: grade, build, bundle"),
 }
 
 

@@ -188,7 +188,9 @@ class Solution:
         for n in sorted(self.values, key=_order):
             sym, unit, _, _ = _meta(n)
             flag = " ← solved" if n in self.classification.unknown else ""
-            out.append(f"{sym:8s} {self.values[n]:12.4g}  {unit:10s}{flag}")
+            v = self.values[n]
+            text = f"{v:12,.0f}" if abs(v) >= 1000 else f"{v:12.3f}"
+            out.append(f"{sym:8s} {text}  {unit:10s}{flag}")
         if len(self.roots) > 1:
             out.append(f"{len(self.roots)} distinct solutions; the first is shown. "
                        "Choose with other evidence.")
