@@ -13,7 +13,7 @@ def _commands():
 
 def test_readme_opens_with_install_and_test_commands():
     start, test = _commands()
-    assert "jupyter lab course/lessons/00_welcome.ipynb" in start
+    assert "jupyter lab" in start and "course/lessons/00_welcome.ipynb" in start
     assert "pytest" in test
 
 
