@@ -79,6 +79,49 @@ def rhs(state, mass, inertia, px, py, loads, c_rad, steer, te, kv, kmu, nk, zlin
 
 
 @numba.njit(cache=True)
+def rest_before_step(cur, k1, h):
+    """The rest rules checked before a step of length ``h`` (``k1`` = derivative at ``cur``).
+
+    Returns ``(status, hs)``: 0 — take the step; 1 — at rest already (speed
+    and yaw rate below the thresholds); 2 — the c.g. would stop inside the
+    step while barely turning: ``cur`` is moved to the stop at constant
+    acceleration (exact for a Coulomb slide), its velocities set to zero,
+    and the time to the stop ``hs`` returned.  Shared by :func:`integrate`
+    and the batch kernel of :mod:`masslib.batch`, so both stop alike.
+    """
+    speed = math.sqrt(cur[3] * cur[3] + cur[4] * cur[4])
+    if speed < REST_SPEED_IN_S and abs(cur[5]) < REST_YAW_RAD_S:
+        return 1, 0.0
+    if speed > 0.0:
+        a_along = (k1[3] * cur[3] + k1[4] * cur[4]) / speed
+        if a_along < 0.0 and speed + a_along * h <= 0.0 and abs(cur[5]) < REST_YAW_RAD_S:
+            hs = -speed / a_along
+            for j in range(3):
+                cur[j] += k1[j] * hs + 0.5 * k1[j + 3] * hs * hs
+            cur[3] = 0.0
+            cur[4] = 0.0
+            cur[5] = 0.0
+            return 2, hs
+    return 0, 0.0
+
+
+@numba.njit(cache=True)
+def rest_after_step(cur, speed_before, yaw_rate_before):
+    """The rest rule checked after a step: spinning nearly in place, the yaw rate reversed.
+
+    Returns True, with the velocities in ``cur`` set to zero, when the c.g.
+    speed before the step was under five times the rest threshold and the
+    yaw rate changed sign during it.
+    """
+    if speed_before < 5.0 * REST_SPEED_IN_S and cur[5] * yaw_rate_before < 0.0:
+        cur[3] = 0.0
+        cur[4] = 0.0
+        cur[5] = 0.0
+        return True
+    return False
+
+
+@numba.njit(cache=True)
 def integrate(s0, mass, inertia, px, py, loads, c_rad, steer, te, kv, kmu, nk, zlines, zside,
               dt, t_end, to_rest, max_steps):
     """Fixed-step RK4 from ``s0``.
@@ -125,30 +168,21 @@ def integrate(s0, mass, inertia, px, py, loads, c_rad, steer, te, kv, kmu, nk, z
             h = t_end - time
         speed = math.sqrt(cur[3] * cur[3] + cur[4] * cur[4])
         if to_rest:
-            if speed < REST_SPEED_IN_S and abs(cur[5]) < REST_YAW_RAD_S:
+            status, hs = rest_before_step(cur, k1, h)
+            if status == 1:
                 code = CODE_REST
                 break
-            if speed > 0.0:
-                a_along = (k1[3] * cur[3] + k1[4] * cur[4]) / speed
-                if a_along < 0.0 and speed + a_along * h <= 0.0 and abs(cur[5]) < REST_YAW_RAD_S:
-                    # The c.g. stops inside this step: finish it at constant
-                    # acceleration (exact for a Coulomb slide) and stop.
-                    hs = -speed / a_along
-                    for j in range(3):
-                        cur[j] += k1[j] * hs + 0.5 * k1[j + 3] * hs * hs
-                    cur[3] = 0.0
-                    cur[4] = 0.0
-                    cur[5] = 0.0
-                    time += hs
-                    n += 1
-                    t[n] = time
-                    S[n] = cur
-                    for j in range(6):
-                        D[n, j] = 0.0
-                    for i in range(4):
-                        W[n, i, 3] = W[n - 1, i, 3]
-                    code = CODE_REST
-                    break
+            if status == 2:
+                time += hs
+                n += 1
+                t[n] = time
+                S[n] = cur
+                for j in range(6):
+                    D[n, j] = 0.0
+                for i in range(4):
+                    W[n, i, 3] = W[n - 1, i, 3]
+                code = CODE_REST
+                break
         for j in range(6):
             tmp[j] = cur[j] + 0.5 * h * k1[j]
         d = rhs(tmp, mass, inertia, px, py, loads, c_rad, steer, te, kv, kmu, nk, zlines,
@@ -167,17 +201,14 @@ def integrate(s0, mass, inertia, px, py, loads, c_rad, steer, te, kv, kmu, nk, z
             k4[j] = d[j]
             cur[j] += h / 6.0 * (k1[j] + 2.0 * k2[j] + 2.0 * k3[j] + k4[j])
         time += h
-        if to_rest and speed < 5.0 * REST_SPEED_IN_S:
-            # Spinning nearly in place: stop when the yaw rate reverses.
-            if cur[5] * S[n, 5] < 0.0:
-                n += 1
-                t[n] = time
-                S[n] = cur
-                S[n, 3] = 0.0
-                S[n, 4] = 0.0
-                S[n, 5] = 0.0
-                code = CODE_REST
-                break
+        if to_rest and rest_after_step(cur, speed, S[n, 5]):
+            n += 1
+            t[n] = time
+            S[n] = cur
+            for i in range(4):
+                W[n, i, 3] = W[n - 1, i, 3]
+            code = CODE_REST
+            break
     return t[: n + 1], S[: n + 1], D[: n + 1], W[: n + 1], n + 1, code
 
 

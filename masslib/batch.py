@@ -340,6 +340,10 @@ def _integrate_end(fast, s0, mass, inertia, px, py, loads, c_rad, steer, cpsi, s
                    nk, zlines, zside, nz, dt, t_end, to_rest, max_steps, out):
     """One variant: the loop of ``_engine.integrate`` keeping only the end state.
 
+    The rest rules are the engine's own (``_engine.rest_before_step`` and
+    ``_engine.rest_after_step``), so a batch run stops exactly where a single
+    run does.
+
     ``out`` receives x, y, θ, u, v, Ω, time, path length (ft), code, samples.
     """
     tmp = np.empty(6)
@@ -370,24 +374,16 @@ def _integrate_end(fast, s0, mass, inertia, px, py, loads, c_rad, steer, cpsi, s
         x_prev = cur[0] / IN_PER_FT
         y_prev = cur[1] / IN_PER_FT
         if to_rest:
-            if speed < _engine.REST_SPEED_IN_S and abs(cur[5]) < _engine.REST_YAW_RAD_S:
+            status, hs = _engine.rest_before_step(cur, k1, h)
+            if status == 1:
                 code = _engine.CODE_REST
                 break
-            if speed > 0.0:
-                a_along = (k1[3] * cur[3] + k1[4] * cur[4]) / speed
-                if (a_along < 0.0 and speed + a_along * h <= 0.0
-                        and abs(cur[5]) < _engine.REST_YAW_RAD_S):
-                    hs = -speed / a_along
-                    for j in range(3):
-                        cur[j] += k1[j] * hs + 0.5 * k1[j + 3] * hs * hs
-                    cur[3] = 0.0
-                    cur[4] = 0.0
-                    cur[5] = 0.0
-                    time += hs
-                    n += 1
-                    dist += math.hypot(cur[0] / IN_PER_FT - x_prev, cur[1] / IN_PER_FT - y_prev)
-                    code = _engine.CODE_REST
-                    break
+            if status == 2:
+                time += hs
+                n += 1
+                dist += math.hypot(cur[0] / IN_PER_FT - x_prev, cur[1] / IN_PER_FT - y_prev)
+                code = _engine.CODE_REST
+                break
         om_before = cur[5]
         for j in range(6):
             tmp[j] = cur[j] + 0.5 * h * k1[j]
@@ -408,14 +404,10 @@ def _integrate_end(fast, s0, mass, inertia, px, py, loads, c_rad, steer, cpsi, s
             cur[j] += h / 6.0 * (k1[j] + 2.0 * k2[j] + 2.0 * k3[j] + k4[j])
         time += h
         dist += math.hypot(cur[0] / IN_PER_FT - x_prev, cur[1] / IN_PER_FT - y_prev)
-        if to_rest and speed < 5.0 * _engine.REST_SPEED_IN_S:
-            if cur[5] * om_before < 0.0:
-                n += 1
-                cur[3] = 0.0
-                cur[4] = 0.0
-                cur[5] = 0.0
-                code = _engine.CODE_REST
-                break
+        if to_rest and _engine.rest_after_step(cur, speed, om_before):
+            n += 1
+            code = _engine.CODE_REST
+            break
     for j in range(6):
         out[j] = cur[j]
     out[6] = time
