@@ -116,15 +116,20 @@ class Explained(float):
         lines = [f"{self.quantity} ({self.equation}): {self.formula}",
                  f"  = {float(self):.4g} {self.unit}",
                  "Inputs:"]
-        lines += [i.line() for i in self.inputs]
-        if self.constants:
-            lines.append("Constants:")
-            lines += _constants_lines(self.constants)
-        lines += [f"Note: {n}" for n in self.notes]
+        lines += _tail_lines(self.inputs, self.constants, self.notes)
         return "\n".join(lines)
 
     def __reduce__(self):
         return (float, (float(self),))
+
+
+def _tail_lines(inputs, constants, notes):
+    """The part every explanation shares: inputs, constants, notes."""
+    lines = [i.line() for i in inputs]
+    if constants:
+        lines.append("Constants:")
+        lines += _constants_lines(constants)
+    return lines + [f"Note: {n}" for n in notes]
 
 
 def _inp(name, value, unit, sources, default):
@@ -243,11 +248,7 @@ class Explanation:
                  else f"{value:.4g}" if isinstance(value, float) else str(value))
             lines.append(f"  {name:28s} {v:>18s} {unit}")
         lines.append("Inputs:")
-        lines += [i.line() for i in self.inputs]
-        if self.constants:
-            lines.append("Constants:")
-            lines += _constants_lines(self.constants)
-        lines += [f"Note: {n}" for n in self.notes]
+        lines += _tail_lines(self.inputs, self.constants, self.notes)
         return "\n".join(lines)
 
     def __str__(self):
