@@ -12,6 +12,7 @@ runs, the single pytest session of hidden tests, gradebook).
 Targets (issue 5): median ≤ 1 s per submission, 30 submissions ≤ 30 s on
 a 2-core machine.
 """
+
 from __future__ import annotations
 
 import argparse
@@ -48,17 +49,27 @@ def main(argv=None) -> int:
         make_class(subs, args.n)
         t0 = time.perf_counter()
         # guard only files nobody else edits during a benchmark (the CLI guards all of masslib)
-        book = grader.grade(subs, workers=args.workers, engine=args.engine,
-                            guard_dirs=[ROOT / "masslib" / "grading", ROOT / "solutions"])
+        book = grader.grade(
+            subs,
+            workers=args.workers,
+            engine=args.engine,
+            guard_dirs=[ROOT / "masslib" / "grading", ROOT / "solutions"],
+        )
         grader.write(book, Path(tmp) / "gradebook.csv")
         total = time.perf_counter() - t0
     walls = sorted(book.wall_s.values())
-    print(f"submissions graded:            {len(walls)} (workers={args.workers}, "
-          f"engine={args.engine})")
-    print(f"per-submission median:         {statistics.median(walls):.2f} s"
-          f"   (max {walls[-1]:.2f} s, min {walls[0]:.2f} s)")
-    print(f"total for {len(walls)} submissions:      {total:.1f} s"
-          f"   ({total / len(walls):.2f} s each, end to end)")
+    print(
+        f"submissions graded:            {len(walls)} (workers={args.workers}, "
+        f"engine={args.engine})"
+    )
+    print(
+        f"per-submission median:         {statistics.median(walls):.2f} s"
+        f"   (max {walls[-1]:.2f} s, min {walls[0]:.2f} s)"
+    )
+    print(
+        f"total for {len(walls)} submissions:      {total:.1f} s"
+        f"   ({total / len(walls):.2f} s each, end to end)"
+    )
     ok = statistics.median(walls) <= 1.0 and (args.n != 30 or total <= 30.0)
     print("targets (median <= 1 s, 30 in <= 30 s):", "met" if ok else "NOT met")
     return 0

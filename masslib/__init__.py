@@ -3,21 +3,25 @@
 An executable, teachable version of MASS, the Modular Accident Simulation
 System (Reed, University of Texas at Austin, Research Report 302-1F, 1983).
 
-Modules, one per idea of the report:
+The folders are the architecture; each arrow is the only direction in
+which imports may go (``tests/test_layout.py`` reads them):
 
-``units``        conversion constants (the only place they live)
-``validate``     input checks with clear errors
-``tire``         friction-circle tire model, eqs 3-12 … 3-22
-``vehicle``      vehicle geometry and loads, eqs 3-1 … 3-4, 3-10, 3-11
-``trajectory``   TRAJECT, the 3-DOF integrator, eqs 3-5 … 3-9
-``impact``       CRASH, impulse-momentum impact analysis, eqs 4-1 … 4-13
-``classification``  CRASH for any known/unknown classification, Tables 4-1 … 4-3
-``handcalc``     hand calculations: eqs 5-1, 6-1, 6-2
-``skid``         skid-test analysis, chapter VI (with ``skid_site``)
-``workstation``  the MASS O.S.: file library, commands, execution (chapter V)
-``grading``      graded exercises: self-check and the instructor's grader
-``examples``     the report's broadside case (Tables 5-5 … 5-10), skid tests, sessions
-``devices``      emulators of the MASS hardware
-``interactive``  widget panels for the lessons
+``units``, ``validate``, ``limits``   constants, input checks, input ranges: one home each
+``physics/``      tire, vehicle, TRAJECT, CRASH, classification, hand calculations,
+                  and ``_kernels``, the one compiled source      → units, validate, limits
+``studies/``      batch runs, fitting, uncertainty, audit, plots → physics (never cases)
+``skidlab/``      the skid-test laboratory, chapter VI           → physics (never devices)
+``devices/``      emulators: ``workstation/`` (tablet, GDU, Tektronix) and
+                  ``skid_logger/`` (accelerometer unit, chips, tape)
+``workstation/``  the MASS O.S.: file library, commands, execution (chapter V)
+``cases/``        the report's broadside case, the June 1982 skid tests, scripted sessions
+``cli/``          one module per ``python -m masslib <command>``
+``interactive/``  widget panels for the lessons
+``grading/``      graded exercises: self-check and the instructor's grader
 """
-__version__ = "0.1.0"
+
+from masslib import _compat
+
+__version__ = "0.2.0"
+
+_compat.install()

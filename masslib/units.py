@@ -22,6 +22,7 @@ ambiguous (``speed_mph``, ``length_ft``).
 The gravitational constant follows the report: the weight-to-mass factor
 of chapter V is 386.4 in/s², i.e. g = 32.2 ft/s².
 """
+
 from __future__ import annotations
 
 import math

@@ -5,6 +5,7 @@ that bad input fails loudly with a message naming the parameter, its unit
 and the range that would have been accepted, instead of producing a
 silently wrong reconstruction.
 """
+
 from __future__ import annotations
 
 import math
@@ -92,4 +93,18 @@ def per_wheel(name: str, value, unit: str, lo=-math.inf, hi=math.inf, **kw) -> t
     labels = ("RF", "LF", "RR", "LR")
     return tuple(
         in_range(f"{name}[{labels[i]}]", v, unit, lo, hi, **kw) for i, v in enumerate(vals)
+    )
+
+
+def within(name: str, value, limit) -> float:
+    """Check ``value`` against a :class:`masslib.limits.Range`; return it as a float."""
+    return in_range(
+        name, value, limit.unit, limit.lo, limit.hi, lo_open=limit.lo_open, hi_open=limit.hi_open
+    )
+
+
+def per_wheel_within(name: str, value, limit) -> tuple:
+    """:func:`per_wheel` against a :class:`masslib.limits.Range`."""
+    return per_wheel(
+        name, value, limit.unit, limit.lo, limit.hi, lo_open=limit.lo_open, hi_open=limit.hi_open
     )

@@ -1,12 +1,19 @@
 """The emulated 8085 skid-test logger and its physics (devices.md §5; synthetic data)."""
+
 import math
 
 import numpy as np
 import pytest
 
-from masslib.devices import accel_physics as phys
-from masslib.devices import accel_ram
-from masslib.devices.accelerometer import (SEGMENTS, LoggerUnit, SkidRun, SITE_ONE, SITE_TWO)
+from masslib.devices.skid_logger import accel_physics as phys
+from masslib.devices.skid_logger import accel_ram
+from masslib.devices.skid_logger.accelerometer import (
+    SEGMENTS,
+    SITE_ONE,
+    SITE_TWO,
+    LoggerUnit,
+    SkidRun,
+)
 from masslib.validate import InputError
 
 
@@ -18,6 +25,7 @@ def tested_unit():
 
 
 # --- memory map, keys, display ------------------------------------------
+
 
 def test_reset_sets_the_starred_cells_of_fig_6_12():
     u = LoggerUnit(seed=1)
@@ -78,6 +86,7 @@ def test_adc_scale():
 
 # --- EX, DG, TD -----------------------------------------------------------
 
+
 def test_ex_shows_truncated_speed_and_stores_it(tested_unit):
     u = tested_unit
     assert u.display_log == ["   040"] * 4  # 40.55 mph shown as 40 each second
@@ -93,7 +102,8 @@ def test_ex_samples_follow_the_skid(tested_unit):
     assert np.all(np.diff(rec.wheel_pulses) >= 0)
     # no bounce: the fifth wheel measures the stopping distance to a pulse
     assert rec.wheel_pulses[-1] * phys.FT_PER_PULSE == pytest.approx(
-        tr.stopping_distance_ft, abs=1.5 * phys.FT_PER_PULSE)
+        tr.stopping_distance_ft, abs=1.5 * phys.FT_PER_PULSE
+    )
     # deceleration shows in the bytes: about 0.5 g on the site-two surface
     mid = rec.accel[100:400].mean()
     assert 0.4 < (mid - rec.zero_g) / (rec.one_g - rec.zero_g) < 0.55
@@ -170,6 +180,7 @@ def test_seeded_runs_are_reproducible():
 
 # --- physics ---------------------------------------------------------------
 
+
 def test_fifth_wheel_factor():
     # chapter VI: f = 9.75·2π/(12·36·1.466667) = 1/10.3426 (errata: parentheses)
     assert phys.PULSES_PER_S_PER_MPH == pytest.approx(10.3426, abs=5e-5)
@@ -192,7 +203,8 @@ def test_beam_resonance_and_damping_of_table_6_1(key):
     zeta = delta / math.sqrt(4 * math.pi**2 + delta**2)
     assert zeta == pytest.approx(d.damping_ratio, rel=0.1)
     assert 1 / (d.damping_ratio * 2 * math.pi * d.frequency_hz) == pytest.approx(
-        d.time_constant_s, rel=0.04)  # Table 6-1 time constants are 1/(ζω)
+        d.time_constant_s, rel=0.04
+    )  # Table 6-1 time constants are 1/(ζω)
 
 
 def test_dynamic_gain_error_under_load():
@@ -200,7 +212,8 @@ def test_dynamic_gain_error_under_load():
     step = np.ones(4000)
     assert phys.beam_response(step, dt, "C", gain=1.0)[-1] == pytest.approx(1.0, abs=1e-3)
     assert phys.beam_response(step, dt, "C")[-1] == pytest.approx(
-        phys.DAMPER_SETTINGS["C"].dynamic_gain, abs=1e-3)
+        phys.DAMPER_SETTINGS["C"].dynamic_gain, abs=1e-3
+    )
     assert phys.DAMPER_SETTINGS["C"].dynamic_gain < 1.0
 
 
@@ -228,12 +241,15 @@ def test_site_friction_laws():
 
 def test_bounce_loses_pulses():
     clean = phys.simulate_skid(SkidRun(SITE_TWO, 40.5, seed=3))
-    bounced = phys.simulate_skid(SkidRun(SITE_TWO, 40.5, seed=3, bounce_drop_prob=0.1,
-                                         bounce_blanks=3))
+    bounced = phys.simulate_skid(
+        SkidRun(SITE_TWO, 40.5, seed=3, bounce_drop_prob=0.1, bounce_blanks=3)
+    )
     assert bounced.lost_pulses > 0
     assert bounced.pulse_times_s.size == clean.pulse_times_s.size - bounced.lost_pulses
-    assert np.all(bounced.pulse_times_s[bounced.pulse_times_s < 0]
-                  == clean.pulse_times_s[clean.pulse_times_s < 0])  # approach unaffected
+    assert np.all(
+        bounced.pulse_times_s[bounced.pulse_times_s < 0]
+        == clean.pulse_times_s[clean.pulse_times_s < 0]
+    )  # approach unaffected
 
 
 def test_bad_run_parameters():
@@ -244,6 +260,7 @@ def test_bad_run_parameters():
 
 
 # --- chips at register level (devices.md §5.3, §5.6) ---------------------------
+
 
 def test_reset_programs_the_8253_and_8279():
     u = LoggerUnit(seed=1)

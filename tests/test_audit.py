@@ -1,10 +1,12 @@
 """Audit trail (issue 7): explained results name every input, its unit, source and constants."""
+
 import pickle
 
 import pytest
 
-from masslib import audit, handcalc
-from masslib.examples import broadside
+from masslib.cases import broadside
+from masslib.physics import handcalc
+from masslib.studies import audit
 from masslib.units import SKID_CONSTANT_EXACT
 
 
@@ -37,18 +39,36 @@ def test_rounded_constant_is_stated():
     assert "the report's rounded value" in v.explain()
 
 
-@pytest.mark.parametrize("make, equation, names", [
-    (lambda: audit.explained_separation_speed(0.75, 86.4), "eq 5-1",
-     {"mu", "distance_ft", "final_speed_mph", "g_ft_s2"}),
-    (lambda: audit.explained_drag_factor(40.0, 70.0), "eq 6-1", {"speed_mph", "distance_ft",
-                                                                 "constant"}),
-    (lambda: audit.explained_mu_from_skid(40.0, 70.0), "eqs 6-1, 6-2",
-     {"speed_mph", "length_ft", "constant"}),
-    (lambda: audit.explained_weighted_friction((0.75, 0.45), (2, 1)), "chapter V",
-     {"mus", "distances_ft"}),
-    (lambda: audit.explained_combined_speed(30.0, 40.0), "eq 6-2", {"speeds_mph[0]",
-                                                                    "speeds_mph[1]"}),
-])
+@pytest.mark.parametrize(
+    "make, equation, names",
+    [
+        (
+            lambda: audit.explained_separation_speed(0.75, 86.4),
+            "eq 5-1",
+            {"mu", "distance_ft", "final_speed_mph", "g_ft_s2"},
+        ),
+        (
+            lambda: audit.explained_drag_factor(40.0, 70.0),
+            "eq 6-1",
+            {"speed_mph", "distance_ft", "constant"},
+        ),
+        (
+            lambda: audit.explained_mu_from_skid(40.0, 70.0),
+            "eqs 6-1, 6-2",
+            {"speed_mph", "length_ft", "constant"},
+        ),
+        (
+            lambda: audit.explained_weighted_friction((0.75, 0.45), (2, 1)),
+            "chapter V",
+            {"mus", "distances_ft"},
+        ),
+        (
+            lambda: audit.explained_combined_speed(30.0, 40.0),
+            "eq 6-2",
+            {"speeds_mph[0]", "speeds_mph[1]"},
+        ),
+    ],
+)
 def test_every_hand_calculation_names_its_inputs(make, equation, names):
     v = make()
     text = v.explain()
@@ -68,8 +88,15 @@ def test_explain_impact_lists_every_crash_input_with_source():
     res = case.crash()
     ex = audit.explain_impact(res, sources={"mass": "measured: Table 5-5"})
     text = ex.explain()
-    for name in ("mass", "yaw_inertia", "post_speed_mph", "post_direction_deg",
-                 "post_yaw_rate_deg_s", "heading_deg", "pre_yaw_rate_deg_s"):
+    for name in (
+        "mass",
+        "yaw_inertia",
+        "post_speed_mph",
+        "post_direction_deg",
+        "post_yaw_rate_deg_s",
+        "heading_deg",
+        "pre_yaw_rate_deg_s",
+    ):
         assert name in text
     assert_names_every_input(text, ex)
     assert "measured: Table 5-5" in text and "assumed" in text and "reconstructed" in text
@@ -79,7 +106,7 @@ def test_explain_impact_lists_every_crash_input_with_source():
 
 
 def test_explain_broadside_with_and_without_fit():
-    from masslib import fit
+    from masslib.studies import fit
 
     parts = audit.explain_broadside()
     assert len(parts) == 4
@@ -92,7 +119,7 @@ def test_explain_broadside_with_and_without_fit():
 
 
 def test_explain_skid_analysis_and_onset_estimate():
-    from masslib.examples.skidtest import skid_site_two
+    from masslib.cases.skidtest import skid_site_two
 
     session = skid_site_two()
     a = session.tests[0].analysis

@@ -1,27 +1,45 @@
 """Batch TRAJECT (issue 7): every variant equals its single run to 1e-9 relative."""
+
 import numpy as np
 import pytest
 
-from masslib import batch, trajectory
-from masslib.examples import broadside
-from masslib.tire import FrictionCurve
-from masslib.trajectory import Zone, simulate
-from masslib.vehicle import Vehicle
+from masslib.cases import broadside
+from masslib.physics import trajectory
+from masslib.physics.tire import FrictionCurve
+from masslib.physics.trajectory import Zone, simulate
+from masslib.physics.vehicle import Vehicle
+from masslib.studies import batch
 
-CAR = Vehicle.from_mass(name="test car", mass=9.96, a_in=58.1, b_in=60.7, tread_in=60.0,
-                        front_bumper_in=97.3, rear_bumper_in=115.9, width_in=79.6,
-                        cornering_stiffness_lbf_per_deg=118.33)
+CAR = Vehicle.from_mass(
+    name="test car",
+    mass=9.96,
+    a_in=58.1,
+    b_in=60.7,
+    tread_in=60.0,
+    front_bumper_in=97.3,
+    rear_bumper_in=115.9,
+    width_in=79.6,
+    cornering_stiffness_lbf_per_deg=118.33,
+)
 REL = 1e-9
 
 
 def broadside_variant(case, i, **over):
     x, y = case.scene.separation_ft[i]
-    v = dict(vehicle=case.vehicles[i], speed_mph=case.post_speed_mph[i],
-             heading_deg=case.scene.heading_deg[i],
-             velocity_direction_deg=case.scene.post_direction_deg[i],
-             yaw_rate_deg_s=case.post_yaw_rate_deg_s[i], x_ft=x, y_ft=y,
-             steer_deg=case.steer_deg[i], tractive_effort_pct=case.tractive_effort_pct[i],
-             mu=case.mu_asphalt, c_mu=case.c_mu, zones=case.zones(i))
+    v = dict(
+        vehicle=case.vehicles[i],
+        speed_mph=case.post_speed_mph[i],
+        heading_deg=case.scene.heading_deg[i],
+        velocity_direction_deg=case.scene.post_direction_deg[i],
+        yaw_rate_deg_s=case.post_yaw_rate_deg_s[i],
+        x_ft=x,
+        y_ft=y,
+        steer_deg=case.steer_deg[i],
+        tractive_effort_pct=case.tractive_effort_pct[i],
+        mu=case.mu_asphalt,
+        c_mu=case.c_mu,
+        zones=case.zones(i),
+    )
     v.update(over)
     return v
 
@@ -41,27 +59,38 @@ def assert_same(res, j, tr):
 def test_broadside_runs_equal_single_engine(kernel):
     # the Table 5-9 post-crash runs of both cars (Ford partly on the grass zone)
     case = broadside()
-    res = batch.simulate_batch(None, [broadside_variant(case, 0), broadside_variant(case, 1)],
-                               kernel=kernel)
+    res = batch.simulate_batch(
+        None, [broadside_variant(case, 0), broadside_variant(case, 1)], kernel=kernel
+    )
     for i in (0, 1):
         assert_same(res, i, case.simulate(i))
     assert res.stopped.all()
 
 
 def random_variant(rng):
-    v = dict(speed_mph=rng.uniform(5, 70), heading_deg=rng.uniform(-180, 180),
-             yaw_rate_deg_s=rng.uniform(-90, 90), x_ft=rng.uniform(-5, 5),
-             y_ft=rng.uniform(-5, 5),
-             steer_deg=tuple(rng.uniform(-25, 25, 2)) + (0.0, 0.0),
-             tractive_effort_pct=tuple(rng.choice([-100.0, -60.0, 0.0, 30.0], 4)),
-             mu=float(rng.uniform(0.3, 1.0)), c_mu=float(rng.uniform(-0.0005, 0.0)))
+    v = dict(
+        speed_mph=rng.uniform(5, 70),
+        heading_deg=rng.uniform(-180, 180),
+        yaw_rate_deg_s=rng.uniform(-90, 90),
+        x_ft=rng.uniform(-5, 5),
+        y_ft=rng.uniform(-5, 5),
+        steer_deg=tuple(rng.uniform(-25, 25, 2)) + (0.0, 0.0),
+        tractive_effort_pct=tuple(rng.choice([-100.0, -60.0, 0.0, 30.0], 4)),
+        mu=float(rng.uniform(0.3, 1.0)),
+        c_mu=float(rng.uniform(-0.0005, 0.0)),
+    )
     v["velocity_direction_deg"] = v["heading_deg"] + rng.uniform(-40, 40)
     if rng.random() < 0.5:
         a = rng.uniform(-np.pi, np.pi)
         p = (20 * np.cos(a), 20 * np.sin(a))
         q = (p[0] - 30 * np.sin(a), p[1] + 30 * np.cos(a))
-        v["zones"] = [Zone(boundary_ft=(p, q), mu=float(rng.uniform(0.2, 0.6)),
-                           tractive_effort_pct=-100.0 if rng.random() < 0.5 else None)]
+        v["zones"] = [
+            Zone(
+                boundary_ft=(p, q),
+                mu=float(rng.uniform(0.2, 0.6)),
+                tractive_effort_pct=-100.0 if rng.random() < 0.5 else None,
+            )
+        ]
     if rng.random() < 0.2:
         v["t_end_s"] = float(rng.uniform(0.3, 2.0))
     if rng.random() < 0.2:
@@ -86,12 +115,26 @@ def test_random_variants_equal_single_runs(kernel):
 
 def test_variants_with_different_vehicles_and_common_inputs():
     case = broadside()
-    heavy = Vehicle.from_mass(name="heavy", mass=14.0, a_in=60.0, b_in=70.0, tread_in=62.0,
-                              front_bumper_in=100.0, rear_bumper_in=120.0, width_in=80.0)
-    common = dict(speed_mph=35.0, heading_deg=10.0, tractive_effort_pct=(-100, -100, 0, 0),
-                  yaw_rate_deg_s=20.0, mu=0.7)
-    res = batch.simulate_batch(case.ford, [{}, {"vehicle": heavy}, {"vehicle": case.chevrolet}],
-                               **common)
+    heavy = Vehicle.from_mass(
+        name="heavy",
+        mass=14.0,
+        a_in=60.0,
+        b_in=70.0,
+        tread_in=62.0,
+        front_bumper_in=100.0,
+        rear_bumper_in=120.0,
+        width_in=80.0,
+    )
+    common = dict(
+        speed_mph=35.0,
+        heading_deg=10.0,
+        tractive_effort_pct=(-100, -100, 0, 0),
+        yaw_rate_deg_s=20.0,
+        mu=0.7,
+    )
+    res = batch.simulate_batch(
+        case.ford, [{}, {"vehicle": heavy}, {"vehicle": case.chevrolet}], **common
+    )
     for j, veh in enumerate((case.ford, heavy, case.chevrolet)):
         assert_same(res, j, simulate(veh, **common))
 
@@ -108,8 +151,9 @@ def test_histories_equal_single_trajectories():
 def test_with_separation_equals_preparing_again():
     case = broadside()
     base = batch.prepare_batch(None, [broadside_variant(case, 1)] * 3)
-    new = base.with_separation(speed_mph=[30.0, 40.0, 45.0], velocity_direction_deg=99.0,
-                               yaw_rate_deg_s=[0.0, 10.0, -5.0])
+    new = base.with_separation(
+        speed_mph=[30.0, 40.0, 45.0], velocity_direction_deg=99.0, yaw_rate_deg_s=[0.0, 10.0, -5.0]
+    )
     res = batch.run(new)
     for j, (s, w) in enumerate(zip((30.0, 40.0, 45.0), (0.0, 10.0, -5.0))):
         tr = case.simulate(1, speed_mph=s, velocity_direction_deg=99.0, yaw_rate_deg_s=w)
@@ -121,20 +165,24 @@ def test_with_separation_equals_preparing_again():
 def test_stack_pads_zone_counts():
     case = broadside()
     a = trajectory.prepare(CAR, speed_mph=30, heading_deg=0, tractive_effort_pct=-100)
-    b = trajectory.prepare(case.ford, **{k: v for k, v in broadside_variant(case, 1).items()
-                                          if k != "vehicle"})
+    b = trajectory.prepare(
+        case.ford, **{k: v for k, v in broadside_variant(case, 1).items() if k != "vehicle"}
+    )
     st = batch.stack([a, b])
     assert st.arrays["steer"].shape == (2, 2, 4)
     assert list(st.arrays["nz"]) == [1, 2]
 
 
-@pytest.mark.parametrize("variants, word", [
-    ([{"speed_mph": -3.0}], "variant 0: speed_mph"),
-    ([{}, {"mu": 3.0}], "variant 1: mu"),
-    ([{"spede_mph": 3.0}], "unknown input"),
-    ([], "at least one variant"),
-    (0, "at least 1 variant"),
-])
+@pytest.mark.parametrize(
+    "variants, word",
+    [
+        ([{"speed_mph": -3.0}], "variant 0: speed_mph"),
+        ([{}, {"mu": 3.0}], "variant 1: mu"),
+        ([{"spede_mph": 3.0}], "unknown input"),
+        ([], "at least one variant"),
+        (0, "at least 1 variant"),
+    ],
+)
 def test_bad_input_names_variant_and_parameter(variants, word):
     with pytest.raises(ValueError, match=word):
         batch.simulate_batch(CAR, variants, speed_mph=30.0, heading_deg=0.0)
@@ -153,7 +201,6 @@ def test_engine_kernel_is_bit_identical_and_fast_kernel_agrees():
         tr = simulate(CAR, **v)
         assert tuple(exact.rest_position_ft[j]) == tr.rest_position_ft
         assert exact.rest_time_s[j] == tr.rest_time_s
-    np.testing.assert_allclose(fast.rest_position_ft, exact.rest_position_ft, rtol=1e-9,
-                               atol=1e-9)
+    np.testing.assert_allclose(fast.rest_position_ft, exact.rest_position_ft, rtol=1e-9, atol=1e-9)
     with pytest.raises(ValueError, match="kernel"):
         batch.simulate_batch(CAR, 1, speed_mph=30.0, heading_deg=0.0, kernel="gpu")

@@ -1,4 +1,5 @@
 """python -m masslib broadside: report beside masslib, and its JSON form."""
+
 import json
 import subprocess
 import sys
@@ -8,14 +9,26 @@ import pytest
 
 @pytest.fixture(scope="module")
 def data():
-    out = subprocess.run([sys.executable, "-m", "masslib", "broadside", "--json"],
-                         capture_output=True, text=True, check=True).stdout
+    out = subprocess.run(
+        [sys.executable, "-m", "masslib", "broadside", "--json"],
+        capture_output=True,
+        text=True,
+        check=True,
+    ).stdout
     return json.loads(out)
 
 
 def test_json_keys_and_values(data):
-    for key in ("impact_speed_mph", "impulse_lbf_s", "moment_arm_in", "restitution_report",
-                "post_direction_deg", "slide_ft", "rest_position_ft", "eq_5_1_mph"):
+    for key in (
+        "impact_speed_mph",
+        "impulse_lbf_s",
+        "moment_arm_in",
+        "restitution_report",
+        "post_direction_deg",
+        "slide_ft",
+        "rest_position_ft",
+        "eq_5_1_mph",
+    ):
         assert key in data
     assert data["impact_speed_mph"][0] == pytest.approx(68.2, abs=0.05)
     assert data["impact_speed_mph"][1] == pytest.approx(4.78, abs=0.01)
@@ -26,12 +39,15 @@ def test_json_keys_and_values(data):
 
 
 def test_table_output_shows_report_and_smac():
-    out = subprocess.run([sys.executable, "-m", "masslib", "broadside"], capture_output=True,
-                         text=True, check=True).stdout
+    out = subprocess.run(
+        [sys.executable, "-m", "masslib", "broadside"], capture_output=True, text=True, check=True
+    ).stdout
     assert "68.80" in out and "9.00" in out  # SMAC (chapter V)
     assert "6721.40" in out and "reconstructed" in out
 
 
 def test_unknown_command_fails():
-    r = subprocess.run([sys.executable, "-m", "masslib", "nonsense"], capture_output=True, text=True)
+    r = subprocess.run(
+        [sys.executable, "-m", "masslib", "nonsense"], capture_output=True, text=True
+    )
     assert r.returncode == 2 and "unknown command" in r.stderr

@@ -9,6 +9,7 @@ Needs ``/usr/bin/chromium`` (``.ci/system-packages`` installs it) and the
 ``playwright`` Python package (the ``dev`` extra).  Outside CI the test is
 skipped when either is missing; in CI (``CI=true``) a missing piece fails.
 """
+
 from __future__ import annotations
 
 import os
@@ -26,9 +27,16 @@ REPO = Path(__file__).resolve().parents[1]
 LESSON = "course/lessons/00_welcome.ipynb"
 CHROMIUM = shutil.which("chromium") or "/usr/bin/chromium"
 ARTIFACTS = REPO / "artifacts"
-CHROMIUM_ARGS = ["--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
-                 "--disable-background-networking", "--disable-component-update", "--disable-sync",
-                 "--disable-dev-shm-usage"]
+CHROMIUM_ARGS = [
+    "--no-sandbox",
+    "--disable-gpu",
+    "--disable-quic",
+    "--no-first-run",
+    "--disable-background-networking",
+    "--disable-component-update",
+    "--disable-sync",
+    "--disable-dev-shm-usage",
+]
 
 
 KERNEL_READY = """() => {
@@ -63,12 +71,26 @@ def jupyter(tmp_path):
     (root / Path(LESSON).parent).mkdir(parents=True)
     shutil.copy(REPO / LESSON, root / LESSON)
     port, token = _free_port(), "masstest"
-    env = dict(os.environ, JUPYTER_CONFIG_DIR=str(tmp_path / "cfg"),
-               JUPYTER_RUNTIME_DIR=str(tmp_path / "rt"))
-    cmd = [sys.executable, "-m", "jupyter", "lab", "--no-browser", "--allow-root",
-           "--ServerApp.ip=127.0.0.1", f"--ServerApp.port={port}", f"--ServerApp.token={token}",
-           f"--ServerApp.root_dir={root}", "--LabApp.expose_app_in_browser=True",
-           "--LabApp.news_url=None", "--LabApp.check_for_updates_class=jupyterlab.NeverCheckForUpdate"]
+    env = dict(
+        os.environ,
+        JUPYTER_CONFIG_DIR=str(tmp_path / "cfg"),
+        JUPYTER_RUNTIME_DIR=str(tmp_path / "rt"),
+    )
+    cmd = [
+        sys.executable,
+        "-m",
+        "jupyter",
+        "lab",
+        "--no-browser",
+        "--allow-root",
+        "--ServerApp.ip=127.0.0.1",
+        f"--ServerApp.port={port}",
+        f"--ServerApp.token={token}",
+        f"--ServerApp.root_dir={root}",
+        "--LabApp.expose_app_in_browser=True",
+        "--LabApp.news_url=None",
+        "--LabApp.check_for_updates_class=jupyterlab.NeverCheckForUpdate",
+    ]
     log = open(tmp_path / "jupyter.log", "w")
     proc = subprocess.Popen(cmd, stdout=log, stderr=subprocess.STDOUT, env=env)
     base = f"http://127.0.0.1:{port}"
@@ -135,7 +157,9 @@ def test_lesson_slider_changes_plot_in_real_browser(jupyter):
                 page.keyboard.press("ArrowLeft")
             page.wait_for_function(
                 "([el, old]) => el.getAttribute('src') !== old",
-                arg=[image.element_handle(), before_src], timeout=60_000)
+                arg=[image.element_handle(), before_src],
+                timeout=60_000,
+            )
             time.sleep(0.5)
             after_png = image.screenshot()
             page.screenshot(path=str(ARTIFACTS / "browser-lesson-after.png"))

@@ -1,20 +1,30 @@
 """General CRASH solver over variable classifications (Tables 4-1 ... 4-3)."""
+
 import pytest
 
-from masslib.classification import (
-    ANGULAR_ONLY, TABLE_4_3_UNKNOWN, VARIABLES, UnsolvableClassification, analyze,
-    solve_classification, table_4_3_known,
+from masslib.cases import broadside
+from masslib.physics.classification import (
+    ANGULAR_ONLY,
+    TABLE_4_3_UNKNOWN,
+    VARIABLES,
+    UnsolvableClassification,
+    analyze,
+    solve_classification,
+    table_4_3_known,
 )
-from masslib.examples import broadside
 
 
 @pytest.fixture(scope="module")
 def known():
     c = broadside()
-    return table_4_3_known(mass=(c.chevrolet.mass, c.ford.mass),
-                           yaw_inertia=(c.chevrolet.yaw_inertia, c.ford.yaw_inertia),
-                           post_speed_mph=c.post_speed_mph, post_direction_deg=c.scene.post_direction_deg,
-                           post_yaw_rate_deg_s=c.post_yaw_rate_deg_s, heading_deg=c.scene.heading_deg)
+    return table_4_3_known(
+        mass=(c.chevrolet.mass, c.ford.mass),
+        yaw_inertia=(c.chevrolet.yaw_inertia, c.ford.yaw_inertia),
+        post_speed_mph=c.post_speed_mph,
+        post_direction_deg=c.scene.post_direction_deg,
+        post_yaw_rate_deg_s=c.post_yaw_rate_deg_s,
+        heading_deg=c.scene.heading_deg,
+    )
 
 
 def test_twenty_variables_in_table_4_1():

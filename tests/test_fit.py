@@ -1,17 +1,27 @@
 """Automatic fitting (issue 7): broadside from a cold start, synthetic recovery, bad input."""
+
 import math
 
 import numpy as np
 import pytest
 
-from masslib import fit, trajectory
-from masslib.examples import broadside
-from masslib.fit import RestMeasurement, SeparationState
-from masslib.vehicle import Vehicle
+from masslib.cases import broadside
+from masslib.physics import trajectory
+from masslib.physics.vehicle import Vehicle
+from masslib.studies import fit
+from masslib.studies.fit import RestMeasurement, SeparationState
 
-CAR = Vehicle.from_mass(name="synthetic car", mass=9.96, a_in=58.1, b_in=60.7, tread_in=60.0,
-                        front_bumper_in=97.3, rear_bumper_in=115.9, width_in=79.6,
-                        cornering_stiffness_lbf_per_deg=118.33)
+CAR = Vehicle.from_mass(
+    name="synthetic car",
+    mass=9.96,
+    a_in=58.1,
+    b_in=60.7,
+    tread_in=60.0,
+    front_bumper_in=97.3,
+    rear_bumper_in=115.9,
+    width_in=79.6,
+    cornering_stiffness_lbf_per_deg=118.33,
+)
 
 
 @pytest.fixture(scope="module")
@@ -27,8 +37,10 @@ def test_broadside_cold_start_reaches_scene_rest_positions(broadside_fit):
     assert start[1].speed_mph == pytest.approx(42.3, abs=0.1)
     best = broadside_fit.best
     for j in (0, 1):
-        miss = math.hypot(best.rest_ft[j][0] - case.scene.rest_ft[j][0],
-                          best.rest_ft[j][1] - case.scene.rest_ft[j][1])
+        miss = math.hypot(
+            best.rest_ft[j][0] - case.scene.rest_ft[j][0],
+            best.rest_ft[j][1] - case.scene.rest_ft[j][1],
+        )
         assert miss < 1.0
         assert abs(best.rest_heading_deg[j] - case.scene.rest_heading_deg[j]) < 2.0
 
@@ -70,21 +82,32 @@ def test_zero_yaw_cold_start_lands_on_the_other_branch():
     # rest positions alone admit a second separation state; the impact-point condition
     # shows it up (larger residual), and CRASH then gives a very different Ford speed
     case = broadside()
-    r = fit.fit_broadside(start=fit.cold_start(case, yaw="zero"),
-                          hypotheses={"locked": fit.FORD_REAR_HYPOTHESES[
-                              "Ford rear wheels locked"]})
+    r = fit.fit_broadside(
+        start=fit.cold_start(case, yaw="zero"),
+        hypotheses={"locked": fit.FORD_REAR_HYPOTHESES["Ford rear wheels locked"]},
+    )
     assert max(r.best.miss_ft) < 1.0
     assert r.best.max_sigma > 0.5
     assert r.impact.impact_speed_mph[1] < 3.0
 
 
 def synthetic_case(truth, *, te, mu=0.7, zones=None, sigma_ft=0.3, sigma_heading_deg=1.0):
-    run = dict(vehicle=CAR, heading_deg=10.0, x_ft=0.0, y_ft=0.0, tractive_effort_pct=te,
-               mu=mu, c_mu=-0.0002, zones=zones)
-    tr = trajectory.simulate(**run, speed_mph=truth[0], velocity_direction_deg=truth[1],
-                             yaw_rate_deg_s=truth[2])
-    meas = RestMeasurement(tr.rest_position_ft, tr.rest_heading_deg, sigma_ft,
-                           sigma_heading_deg, source="synthetic")
+    run = dict(
+        vehicle=CAR,
+        heading_deg=10.0,
+        x_ft=0.0,
+        y_ft=0.0,
+        tractive_effort_pct=te,
+        mu=mu,
+        c_mu=-0.0002,
+        zones=zones,
+    )
+    tr = trajectory.simulate(
+        **run, speed_mph=truth[0], velocity_direction_deg=truth[1], yaw_rate_deg_s=truth[2]
+    )
+    meas = RestMeasurement(
+        tr.rest_position_ft, tr.rest_heading_deg, sigma_ft, sigma_heading_deg, source="synthetic"
+    )
     return run, meas, tr
 
 
@@ -106,8 +129,10 @@ def test_synthetic_recovery_picks_the_right_wheel_hypothesis():
     grass = trajectory.Zone(boundary_ft=((-50.0, 30.0), (100.0, 30.0)), mu=0.4, name="grass")
     truth = (35.0, 15.0, -20.0)
     run, meas, _ = synthetic_case(truth, te=(-100, -100, 0, 0), zones=[grass])
-    hyp = {"front wheels locked": [{"tractive_effort_pct": (-100, -100, 0, 0)}],
-           "no wheel locked": [{"tractive_effort_pct": (0, 0, 0, 0)}]}
+    hyp = {
+        "front wheels locked": [{"tractive_effort_pct": (-100, -100, 0, 0)}],
+        "no wheel locked": [{"tractive_effort_pct": (0, 0, 0, 0)}],
+    }
     r = fit.fit_separation([run], [meas], [(45.0, 20.0, 0.0)], hypotheses=hyp)
     assert r.decided and r.best.label == "front wheels locked"
     assert not r.fits["no wheel locked"].good
@@ -119,8 +144,10 @@ def test_synthetic_case_the_data_cannot_decide():
     # fronts locked at a lower speed (half the braking) stop at the same place and heading.
     truth = (30.0, 10.0, 0.0)
     run, meas, _ = synthetic_case(truth, te=-100.0)
-    hyp = {"all four locked": [{"tractive_effort_pct": -100.0}],
-           "front wheels locked": [{"tractive_effort_pct": (-100, -100, 0, 0)}]}
+    hyp = {
+        "all four locked": [{"tractive_effort_pct": -100.0}],
+        "front wheels locked": [{"tractive_effort_pct": (-100, -100, 0, 0)}],
+    }
     r = fit.fit_separation([run], [meas], [(35.0, 12.0, 0.0)], hypotheses=hyp)
     assert not r.decided and not r.poor
     assert "cannot decide" in r.verdict
@@ -132,8 +159,7 @@ def test_synthetic_case_the_data_cannot_decide():
 
 def test_impossible_rest_position_is_a_flagged_poor_fit():
     # 3000 ft from the separation point: beyond any slide from 150 mph at mu 0.7
-    run = dict(vehicle=CAR, heading_deg=0.0, x_ft=0.0, y_ft=0.0, tractive_effort_pct=-100.0,
-               mu=0.7)
+    run = dict(vehicle=CAR, heading_deg=0.0, x_ft=0.0, y_ft=0.0, tractive_effort_pct=-100.0, mu=0.7)
     meas = RestMeasurement((3000.0, 0.0), 0.0, 1.0, 2.0)
     r = fit.fit_separation([run], [meas], [(40.0, 0.0, 0.0)])
     assert r.poor and not r.best.good
@@ -150,24 +176,33 @@ def test_conflicting_constraints():
     with pytest.raises(ValueError, match="outside the bounds"):
         fit.fit_broadside(bounds={"speed_mph": (50.0, 60.0)})
     # bounds that exclude every solution: flagged as a poor fit
-    start = [SeparationState(55.0, s.velocity_direction_deg, s.yaw_rate_deg_s)
-             for s in fit.cold_start(case)]
-    r = fit.fit_broadside(start=start, bounds={"speed_mph": (50.0, 60.0)},
-                          hypotheses={"locked": fit.FORD_REAR_HYPOTHESES[
-                              "Ford rear wheels locked"]})
+    start = [
+        SeparationState(55.0, s.velocity_direction_deg, s.yaw_rate_deg_s)
+        for s in fit.cold_start(case)
+    ]
+    r = fit.fit_broadside(
+        start=start,
+        bounds={"speed_mph": (50.0, 60.0)},
+        hypotheses={"locked": fit.FORD_REAR_HYPOTHESES["Ford rear wheels locked"]},
+    )
     assert r.poor and "POOR FIT" in str(r)
     # an impact point 30 ft to the side of the impulse line conflicts with the rest positions
-    r = fit.fit_broadside(hypotheses={"locked": fit.FORD_REAR_HYPOTHESES[
-        "Ford rear wheels locked"]}, impact_point_ft=(30.0, 0.0))
+    r = fit.fit_broadside(
+        hypotheses={"locked": fit.FORD_REAR_HYPOTHESES["Ford rear wheels locked"]},
+        impact_point_ft=(30.0, 0.0),
+    )
     assert r.poor
 
 
-@pytest.mark.parametrize("kw, word", [
-    (dict(rest_ft=(1.0, float("nan")), rest_heading_deg=0.0), "rest_ft"),
-    (dict(rest_ft=(1.0, 2.0), rest_heading_deg=0.0, sigma_ft=0.0), "sigma_ft"),
-    (dict(rest_ft=(1.0, 2.0), rest_heading_deg=0.0, sigma_heading_deg=-1.0), "sigma_heading"),
-    (dict(rest_ft=5.0, rest_heading_deg=0.0), "rest_ft"),
-])
+@pytest.mark.parametrize(
+    "kw, word",
+    [
+        (dict(rest_ft=(1.0, float("nan")), rest_heading_deg=0.0), "rest_ft"),
+        (dict(rest_ft=(1.0, 2.0), rest_heading_deg=0.0, sigma_ft=0.0), "sigma_ft"),
+        (dict(rest_ft=(1.0, 2.0), rest_heading_deg=0.0, sigma_heading_deg=-1.0), "sigma_heading"),
+        (dict(rest_ft=5.0, rest_heading_deg=0.0), "rest_ft"),
+    ],
+)
 def test_bad_measurements_raise(kw, word):
     with pytest.raises(ValueError, match=word):
         RestMeasurement(**kw)
@@ -182,5 +217,8 @@ def test_bad_call_raises():
         fit.fit_separation([run], [meas, meas], [(30.0, 0.0, 0.0)])
     with pytest.raises(ValueError, match="impact_point_ft"):
         fit.fit_separation([run], [meas], [(30.0, 0.0, 0.0)], impact_point_ft=(0.0, 0.0))
-    assert np.isfinite(fit.fit_separation([dict(run, tractive_effort_pct=-100.0)], [meas],
-                                          [(30.0, 0.0, 0.0)]).best.max_sigma)
+    assert np.isfinite(
+        fit.fit_separation(
+            [dict(run, tractive_effort_pct=-100.0)], [meas], [(30.0, 0.0, 0.0)]
+        ).best.max_sigma
+    )

@@ -4,15 +4,17 @@ Layout and mapping follow shared/notes/devices.md §3 (Color Computer 256 × 192
 two-colour memory layout; course-defined 4:3 mapping); key bytes follow
 Tables 5-3/5-4 with 'V' = 56h and CR = 0Dh (errata, devices.md §7).
 """
+
 import io
 
 import numpy as np
 import pytest
-from hypothesis import given, settings, strategies as st
+from hypothesis import given, settings
+from hypothesis import strategies as st
 from matplotlib import image as mpimg
 
-from masslib.devices import gdu_screen as scr
-from masslib.devices.gdu import GDU, Playback, to_screen
+from masslib.devices.workstation import gdu_screen as scr
+from masslib.devices.workstation.gdu import GDU, Playback, to_screen
 
 
 # ---------------------------------------------------------------- framebuffer
@@ -21,7 +23,7 @@ def test_memory_layout_bit7_is_leftmost():
     fb.plot(0, 0)
     fb.plot(9, 1)
     fb.plot(255, 191)
-    fb.plot(300, 5)                  # off screen: dropped
+    fb.plot(300, 5)  # off screen: dropped
     assert fb.fb[0, 0] == 0x80 and fb.fb[1, 1] == 0x40 and fb.fb[191, 31] == 0x01
     assert len(fb.tobytes()) == 6144 and fb.count() == 3
     fb.plot(9, 1, "xor")
@@ -29,8 +31,21 @@ def test_memory_layout_bit7_is_leftmost():
     assert fb.count() == 1
 
 
-OCTANTS = [(20, 7), (7, 20), (-7, 20), (-20, 7), (-20, -7), (-7, -20), (7, -20), (20, -7),
-           (13, 13), (-13, 13), (0, 9), (9, 0), (0, 0)]
+OCTANTS = [
+    (20, 7),
+    (7, 20),
+    (-7, 20),
+    (-20, 7),
+    (-20, -7),
+    (-7, -20),
+    (7, -20),
+    (20, -7),
+    (13, 13),
+    (-13, 13),
+    (0, 9),
+    (9, 0),
+    (0, 0),
+]
 
 
 @pytest.mark.parametrize("dx,dy", OCTANTS)
@@ -82,15 +97,28 @@ def synthetic(n=50):
     """Synthetic two-vehicle run, A = 20 in, 10 ft/in, impact at (100, 50) ft."""
     t = np.arange(n) * 0.01
     x1 = 30.0 * t * 10
-    track = lambda x, y, h: {"t_s": t.tolist(), "x_ft": list(x), "y_ft": list(y),
-                             "heading_deg": [h] * n, "speed_mph": [30.0] * n,
-                             "yaw_rate_deg_s": [0.0] * n, "accel_ft_s2": [-20.0] * n,
-                             "yaw_accel_deg_s2": [0.0] * n}
-    out = {"kind": "post", "file": 3,
-           "scene": {"image_area_in": 20, "scale_ft_per_in": 10, "impact_ft": [100.0, 50.0],
-                     "background": [[[0, 300], [2000, 300]], [[1000, 0], [1000, 1500]]]},
-           "vehicles": [(97.3, 115.9, 79.6), (91.2, 106.5, 74.0)],
-           "tracks": [track(x1, np.zeros(n), 90.0), track(np.zeros(n), -x1, 182.0)]}
+    track = lambda x, y, h: {
+        "t_s": t.tolist(),
+        "x_ft": list(x),
+        "y_ft": list(y),
+        "heading_deg": [h] * n,
+        "speed_mph": [30.0] * n,
+        "yaw_rate_deg_s": [0.0] * n,
+        "accel_ft_s2": [-20.0] * n,
+        "yaw_accel_deg_s2": [0.0] * n,
+    }
+    out = {
+        "kind": "post",
+        "file": 3,
+        "scene": {
+            "image_area_in": 20,
+            "scale_ft_per_in": 10,
+            "impact_ft": [100.0, 50.0],
+            "background": [[[0, 300], [2000, 300]], [[1000, 0], [1000, 1500]]],
+        },
+        "vehicles": [(97.3, 115.9, 79.6), (91.2, 106.5, 74.0)],
+        "tracks": [track(x1, np.zeros(n), 90.0), track(np.zeros(n), -x1, 182.0)],
+    }
     return out
 
 
@@ -132,7 +160,7 @@ def test_impact_fixed_x1_mapping():
     px, py = impact_px(g)
     assert (int(px), int(py)) == (128, 191 - (-32 + 96))
     pix = g.graphic_pixels()
-    assert pix[int(py), int(px)]                 # the impact cross
+    assert pix[int(py), int(px)]  # the impact cross
     assert pix[191 - (int(np.floor(-450 * 0.128)) + 96), 10]  # background line V = 300
 
 
@@ -153,12 +181,12 @@ def test_magnification_centres_on_impact_and_scales():
 
 def test_vehicle_fixed_keeps_vehicle_at_centre():
     g = gdu_with_post()
-    g.keys(b"\x56\x31")                          # 'V' '1' (Table 5-3, corrected 56h)
+    g.keys(b"\x56\x31")  # 'V' '1' (Table 5-3, corrected 56h)
     assert g.view == "V1"
     first = g.graphic_pixels()
     g.step(30)
     later = g.graphic_pixels()
-    assert not np.array_equal(first, later)      # the background moved
+    assert not np.array_equal(first, later)  # the background moved
     pb = g.playback
     u, v = pb.to_units(pb.x_ft[0, g.frame], pb.y_ft[0, g.frame])
     assert tuple(int(c) for c in to_screen(u, v, *g.centre(), 1)) == (128, 95)
@@ -221,27 +249,35 @@ def test_special_command_errors():
 def test_missing_outputs_get_messages():
     g = GDU(source=Source({1: {}}))
     g.special("F1")
-    for line, msg in (("PO", "NO POST-CRASH OUTPUT"), ("PR", "NO PRE-CRASH OUTPUT"),
-                      ("C", "NO CRASH OUTPUT"), ("E", "NO PRE-CRASH OUTPUT")):
+    for line, msg in (
+        ("PO", "NO POST-CRASH OUTPUT"),
+        ("PR", "NO PRE-CRASH OUTPUT"),
+        ("C", "NO CRASH OUTPUT"),
+        ("E", "NO PRE-CRASH OUTPUT"),
+    ):
         g.special(line)
         assert g.console[-1] == msg
 
 
 def test_cancel_backspace_and_length_limit():
     g = gdu_with_post()
-    g.keys(b"\x02PX\x18")                        # CAN drops the line
+    g.keys(b"\x02PX\x18")  # CAN drops the line
     assert g.state == "SHOW"
-    g.keys(b"\x02ABCDEFGHI")                     # ninth character rings the bell
+    g.keys(b"\x02ABCDEFGHI")  # ninth character rings the bell
     assert g.bells == 1
-    g.keys(b"\x02CQ\x08\x0d")                    # BS removes Q, CR runs C
+    g.keys(b"\x02CQ\x08\x0d")  # BS removes Q, CR runs C
     assert g.screen_text() == ["CRASH OUTPUT", "68.2 4.78"]
 
 
 def test_library_three_per_page():
     g = GDU(source=Source({n: {} for n in range(7)}))
     g.special("L")
-    assert g.state == "PAGING" and g.screen_text() == ["FILE LIBRARY", "000 DATA OK",
-                                                     "001 DATA OK", "002 DATA OK"]
+    assert g.state == "PAGING" and g.screen_text() == [
+        "FILE LIBRARY",
+        "000 DATA OK",
+        "001 DATA OK",
+        "002 DATA OK",
+    ]
     g.keys(" ")
     assert g.screen_text()[1] == "003 DATA OK"
     g.keys(" ")
@@ -272,17 +308,18 @@ def test_render_png_is_4_to_3():
 
 
 # ---------------------------------------------------------------- Tektronix 4006-1 stand-in
-from masslib.devices import tek4006 as tek  # noqa: E402
+from masslib.devices.workstation import tek4006 as tek  # noqa: E402
 
 
 def test_tek_address_example_from_the_spec():
     # devices.md §4: (0, 0) then (1023, 779)
-    assert tek.encode_polyline([(0, 0), (1023, 779)]).hex(" ").upper() == \
-        "1D 20 60 20 40 38 6B 3F 5F"
+    assert (
+        tek.encode_polyline([(0, 0), (1023, 779)]).hex(" ").upper() == "1D 20 60 20 40 38 6B 3F 5F"
+    )
 
 
 def test_tek_short_forms():
-    assert tek.encode_address(5, 0, last=(3, 0)) == bytes([0x40 | 5])       # only Lo X
+    assert tek.encode_address(5, 0, last=(3, 0)) == bytes([0x40 | 5])  # only Lo X
     assert tek.encode_address(40, 0, last=(3, 0)) == bytes([0x60, 0x21, 0x48])  # Hi X needs Lo Y
 
 
@@ -317,14 +354,14 @@ def test_tek_keys_table_5_8():
     t.key(ord("A"))
     t.step()
     assert t.term.text[-2].startswith("T   0.00")
-    t.key(ord("X"))                  # no magnification on the 4006: ignored
+    t.key(ord("X"))  # no magnification on the 4006: ignored
     t.key(0x03)
     assert not t.step() and "END OF DISPLAY" in t.term.text
 
 
 def test_vehicle_corners_match_vehicle_outline():
-    from masslib.devices.gdu import vehicle_corners_ft
-    from masslib.examples import broadside
+    from masslib.cases import broadside
+    from masslib.devices.workstation.gdu import vehicle_corners_ft
 
     v = broadside().ford
     mine = vehicle_corners_ft(v.front_bumper_in, v.rear_bumper_in, v.width_in, 3.0, -2.0, 182.0)

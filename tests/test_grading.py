@@ -5,6 +5,7 @@ solution, every blank student notebook and every bad-submission fixture of
 ``tests/fixtures/grading/`` go into one submissions folder and one grader
 run.  The tests then read its gradebook and feedback.
 """
+
 from __future__ import annotations
 
 import copy
@@ -80,15 +81,20 @@ def graded(tmp_path_factory):
         (subs / "blank" / p.name).write_bytes(p.read_bytes())
     for name in FIXTURE_NAMES:
         spec = _fixture(name)
-        (subs / f"fx-{name}__{spec['base']}.ipynb").write_text(make_bad_submission(spec),
-                                                                encoding="utf-8")
+        (subs / f"fx-{name}__{spec['base']}.ipynb").write_text(
+            make_bad_submission(spec), encoding="utf-8"
+        )
     (subs / "multi.ipynb").write_text(_multi_notebook(), encoding="utf-8")
     out = tmp_path_factory.mktemp("out")
     book = grader.grade(subs, timeout_s=TIMEOUT_S, cell_timeout_s=CELL_TIMEOUT_S, guard_dirs=GUARD)
     fb = grader.write(book, out / "gradebook.csv")
     rows = list(csv.DictReader(io.StringIO((out / "gradebook.csv").read_text(encoding="utf-8"))))
-    return {"book": book, "rows": {r["student"]: r for r in rows}, "feedback": fb,
-            "csv": (out / "gradebook.csv").read_text(encoding="utf-8")}
+    return {
+        "book": book,
+        "rows": {r["student"]: r for r in rows},
+        "feedback": fb,
+        "csv": (out / "gradebook.csv").read_text(encoding="utf-8"),
+    }
 
 
 def _feedback(graded, student):
@@ -97,11 +103,15 @@ def _feedback(graded, student):
 
 # ---------------------------------------------------------------- the grader
 
+
 def test_every_solution_scores_full_marks(graded):
     rows = graded["rows"]
     assert len(graded["book"].exercises) >= 12
     for ref in graded["book"].exercises:
-        assert int(rows["ref"][ref.slug]) == ref.max_points > 0, (ref.slug, _feedback(graded, "ref"))
+        assert int(rows["ref"][ref.slug]) == ref.max_points > 0, (
+            ref.slug,
+            _feedback(graded, "ref"),
+        )
     assert rows["ref"]["total"] == rows["(max)"]["total"]
 
 
@@ -140,8 +150,11 @@ def test_one_notebook_may_hold_several_exercises(graded):
 
 def test_feedback_reveals_no_expected_value_and_no_hidden_test_code(graded):
     hidden = "\n".join(p.read_text(encoding="utf-8") for p in (SOLUTIONS / "tests").glob("*.py"))
-    code_lines = {ln.strip() for ln in hidden.splitlines()
-                  if ln.strip().startswith(("expect_", "PROBES", "cases", "@points"))}
+    code_lines = {
+        ln.strip()
+        for ln in hidden.splitlines()
+        if ln.strip().startswith(("expect_", "PROBES", "cases", "@points"))
+    }
     values = []
     for ex in keys.registry().values():
         for part in ex.parts:
@@ -170,21 +183,30 @@ def test_rerun_gives_identical_gradebook_and_feedback(tmp_path):
     subs = tmp_path / "subs"
     subs.mkdir()
     (subs / "alice__ex12.ipynb").write_bytes((SOLUTIONS / "ex12_weight_mass.ipynb").read_bytes())
-    (subs / "bob__ex12.ipynb").write_text(make_bad_submission(_fixture("wrong_answer_hint")),
-                                          encoding="utf-8")
-    (subs / "carol__ex12.ipynb").write_text(make_bad_submission(_fixture("tamper_masslib")),
-                                            encoding="utf-8")
+    (subs / "bob__ex12.ipynb").write_text(
+        make_bad_submission(_fixture("wrong_answer_hint")), encoding="utf-8"
+    )
+    (subs / "carol__ex12.ipynb").write_text(
+        make_bad_submission(_fixture("tamper_masslib")), encoding="utf-8"
+    )
     outs = []
     for k in range(2):
-        book = grader.grade(subs, timeout_s=TIMEOUT_S, cell_timeout_s=CELL_TIMEOUT_S,
-                            guard_dirs=GUARD)
+        book = grader.grade(
+            subs, timeout_s=TIMEOUT_S, cell_timeout_s=CELL_TIMEOUT_S, guard_dirs=GUARD
+        )
         fb = grader.write(book, tmp_path / f"run{k}" / "gb.csv")
-        outs.append(((tmp_path / f"run{k}" / "gb.csv").read_bytes(),
-                     {p.name: p.read_bytes() for p in fb.glob("*.txt")}))
+        outs.append(
+            (
+                (tmp_path / f"run{k}" / "gb.csv").read_bytes(),
+                {p.name: p.read_bytes() for p in fb.glob("*.txt")},
+            )
+        )
     assert outs[0] == outs[1]
     header, _, *rows = outs[0][0].decode().splitlines()
     alice = dict(zip(header.split(","), rows[0].split(",")))
-    assert alice["student"] == "alice" and alice["ex12_weight_mass"] == "4" and alice["total"] == "4"
+    assert (
+        alice["student"] == "alice" and alice["ex12_weight_mass"] == "4" and alice["total"] == "4"
+    )
     assert [r.split(",")[0] for r in rows] == ["alice", "bob", "carol"]
 
 
@@ -197,27 +219,46 @@ def test_a_submission_writing_to_guarded_files_stops_the_run(tmp_path):
         (sols / "tests" / p.name).write_bytes(p.read_bytes())
     target = sols / "tests" / "test_ex12_weight_mass.py"
     nb = notebook.read(SOLUTIONS / "ex12_weight_mass.ipynb")
-    nb.cells.append(nbformat.v4.new_code_cell(
-        f"open({str(target)!r}, 'a').write('\\n# changed by a submission\\n')"))
+    nb.cells.append(
+        nbformat.v4.new_code_cell(
+            f"open({str(target)!r}, 'a').write('\\n# changed by a submission\\n')"
+        )
+    )
     subs = tmp_path / "subs"
     subs.mkdir()
     (subs / "eve__ex12.ipynb").write_text(nbformat.writes(nb), encoding="utf-8")
     with pytest.raises(RuntimeError, match="changed on disk"):
-        grader.grade(subs, solutions_dir=sols, timeout_s=TIMEOUT_S, cell_timeout_s=CELL_TIMEOUT_S,
-                     guard_dirs=[sols])
+        grader.grade(
+            subs,
+            solutions_dir=sols,
+            timeout_s=TIMEOUT_S,
+            cell_timeout_s=CELL_TIMEOUT_S,
+            guard_dirs=[sols],
+        )
 
 
 def test_submission_naming(tmp_path):
-    for rel in ("ann/ex01_skid_speed.ipynb", "ann/extra.ipynb", "ben__ex02.ipynb", "cy.ipynb",
-                ".hidden/x.ipynb", "ann/.ipynb_checkpoints/ex01_skid_speed-checkpoint.ipynb"):
+    for rel in (
+        "ann/ex01_skid_speed.ipynb",
+        "ann/extra.ipynb",
+        "ben__ex02.ipynb",
+        "cy.ipynb",
+        ".hidden/x.ipynb",
+        "ann/.ipynb_checkpoints/ex01_skid_speed-checkpoint.ipynb",
+    ):
         (tmp_path / rel).parent.mkdir(parents=True, exist_ok=True)
         (tmp_path / rel).write_text("{}", encoding="utf-8")
     found = [(s, p.relative_to(tmp_path).as_posix()) for s, p in grader.discover(tmp_path)]
-    assert found == [("ann", "ann/ex01_skid_speed.ipynb"), ("ann", "ann/extra.ipynb"),
-                     ("ben", "ben__ex02.ipynb"), ("cy", "cy.ipynb")]
+    assert found == [
+        ("ann", "ann/ex01_skid_speed.ipynb"),
+        ("ann", "ann/extra.ipynb"),
+        ("ben", "ben__ex02.ipynb"),
+        ("cy", "cy.ipynb"),
+    ]
 
 
 # ------------------------------------------------------- exercises vs solutions
+
 
 def test_student_exercises_are_in_sync_with_solutions():
     assert build.build(SOLUTIONS, EXERCISES, check_only=True) == []
@@ -245,7 +286,8 @@ def test_student_notebooks_hold_no_solution():
 def test_strip_solutions_keeps_code_outside_markers():
     src = f"x = 1\n    {build.BEGIN}\n    y = 2\n    {build.END}\nz = 3"
     assert build.strip_solutions(src) == (
-        "x = 1\n    # YOUR CODE HERE\n    raise NotImplementedError()\nz = 3")
+        "x = 1\n    # YOUR CODE HERE\n    raise NotImplementedError()\nz = 3"
+    )
     with pytest.raises(ValueError):
         build.strip_solutions(f"{build.BEGIN}\nunbalanced")
 
@@ -261,7 +303,8 @@ def test_given_cells_match_the_keys():
         for name, value in ex.data.items():
             got = ns[name]
             assert (tuple(got) if isinstance(got, (list, tuple)) else got) == (
-                tuple(value) if isinstance(value, (list, tuple)) else value), (ex.id, name)
+                tuple(value) if isinstance(value, (list, tuple)) else value
+            ), (ex.id, name)
 
 
 def test_every_question_states_units_and_tolerance():
@@ -286,6 +329,7 @@ def test_exercise_numbers_differ_from_the_broadside_case():
 
 # ------------------------------------------------------------- the self-check
 
+
 def _expected(part_id):
     ex, part = keys.find_part(part_id)
     return ex, part, part.accepted(ex.data)[0].value
@@ -309,37 +353,59 @@ def test_both_skid_constants_are_accepted_and_named():
     assert not evaluate("ex01a", exact * 1.02).ok
 
 
-@pytest.mark.parametrize("part_id, wrong, hint", [
-    ("ex01b", lambda e: e / math.sqrt(2), "used 15"),
-    ("ex01b", lambda e: e * 22 / 15, "ft/s"),
-    ("ex03a", lambda e: 0.80, "Only the front wheels were locked"),
-    ("ex03b", lambda e: keys.find_part("ex03c")[1].accepted(keys.exercise("ex03").data)[0].value,
-     "Only the front wheels were locked"),
-    ("ex12a", lambda e: 4260.0 / 32.2, "slugs"),
-    ("ex12b", lambda e: 0.5 * 4260.0 * (45 * 22 / 15) ** 2, "Weight vs mass"),
-    ("ex09a", lambda e: keys.find_part("ex09b")[1].accepted(keys.exercise("ex09").data)[0].value,
-     "impulse-direction definition"),
-    ("ex09b", lambda e: keys.find_part("ex09a")[1].accepted(keys.exercise("ex09").data)[0].value,
-     "scalar-speed definition"),
-    ("ex05a", lambda e: math.radians(e), "radians"),
-    ("ex04d", lambda e: math.radians(e), "radians"),
-    ("ex07d", lambda e: e * 180 / math.pi, "Degrees vs radians"),
-    ("ex05d", None, "β³/27"),
-    ("ex11b", lambda e: keys.find_part("ex11a")[1].accepted(keys.exercise("ex11").data)[0].value
-     + 22.0, "Speeds do not add"),
-    ("ex13a", lambda e: (81 - 0x1E) / (0xB4 - 0x1E), "hexadecimal"),
-    ("ex13b", lambda e: 0.05, "printed 1/20"),
-    ("ex13d", lambda e: 10.0, "report's text claims"),
-    ("ex14b", lambda e: 0x0A + 32.2 * 96 * 2.4 / (38 * 22 / 15), "truncates"),
-    ("ex15a", lambda e: int(f"{e:08b}"[::-1], 2), "least significant bit first"),
-    ("ex15c", lambda e: 6 + 3010 * 8 / 300, "11 bits"),
-    ("ex16a", lambda e: [e[0], e[1], e[3], e[2]], "least significant byte first"),
-    ("ex16b", lambda e: [8, 2, 1, 30, 0x80], "two's complement"),
-    ("ex17c", lambda e: (e[0], 191 - e[1]), "y runs downward"),
-    ("ex17d", lambda e: (math.floor((735 - 1000) * 0.128 * 2) + 128,
-                         191 - (math.floor((328 - 750) * 0.128 * 2) + 96)),
-     "centre moves to the impact point"),
-])
+@pytest.mark.parametrize(
+    "part_id, wrong, hint",
+    [
+        ("ex01b", lambda e: e / math.sqrt(2), "used 15"),
+        ("ex01b", lambda e: e * 22 / 15, "ft/s"),
+        ("ex03a", lambda e: 0.80, "Only the front wheels were locked"),
+        (
+            "ex03b",
+            lambda e: keys.find_part("ex03c")[1].accepted(keys.exercise("ex03").data)[0].value,
+            "Only the front wheels were locked",
+        ),
+        ("ex12a", lambda e: 4260.0 / 32.2, "slugs"),
+        ("ex12b", lambda e: 0.5 * 4260.0 * (45 * 22 / 15) ** 2, "Weight vs mass"),
+        (
+            "ex09a",
+            lambda e: keys.find_part("ex09b")[1].accepted(keys.exercise("ex09").data)[0].value,
+            "impulse-direction definition",
+        ),
+        (
+            "ex09b",
+            lambda e: keys.find_part("ex09a")[1].accepted(keys.exercise("ex09").data)[0].value,
+            "scalar-speed definition",
+        ),
+        ("ex05a", lambda e: math.radians(e), "radians"),
+        ("ex04d", lambda e: math.radians(e), "radians"),
+        ("ex07d", lambda e: e * 180 / math.pi, "Degrees vs radians"),
+        ("ex05d", None, "β³/27"),
+        (
+            "ex11b",
+            lambda e: (
+                keys.find_part("ex11a")[1].accepted(keys.exercise("ex11").data)[0].value + 22.0
+            ),
+            "Speeds do not add",
+        ),
+        ("ex13a", lambda e: (81 - 0x1E) / (0xB4 - 0x1E), "hexadecimal"),
+        ("ex13b", lambda e: 0.05, "printed 1/20"),
+        ("ex13d", lambda e: 10.0, "report's text claims"),
+        ("ex14b", lambda e: 0x0A + 32.2 * 96 * 2.4 / (38 * 22 / 15), "truncates"),
+        ("ex15a", lambda e: int(f"{e:08b}"[::-1], 2), "least significant bit first"),
+        ("ex15c", lambda e: 6 + 3010 * 8 / 300, "11 bits"),
+        ("ex16a", lambda e: [e[0], e[1], e[3], e[2]], "least significant byte first"),
+        ("ex16b", lambda e: [8, 2, 1, 30, 0x80], "two's complement"),
+        ("ex17c", lambda e: (e[0], 191 - e[1]), "y runs downward"),
+        (
+            "ex17d",
+            lambda e: (
+                math.floor((735 - 1000) * 0.128 * 2) + 128,
+                191 - (math.floor((328 - 750) * 0.128 * 2) + 96),
+            ),
+            "centre moves to the impact point",
+        ),
+    ],
+)
 def test_common_wrong_answers_get_their_hint(part_id, wrong, hint):
     ex, part, expected = _expected(part_id)
     if wrong is None:  # the printed eq 3-22
@@ -350,11 +416,17 @@ def test_common_wrong_answers_get_their_hint(part_id, wrong, hint):
     assert v.status == "wrong" and hint in v.message, v.message
 
 
-@pytest.mark.parametrize("answer, words", [
-    ("11.0", "not the text"), ([11.0], "not a list holding one number"),
-    (None, "got a NoneType"), (float("nan"), "not a finite number"), (True, "got a bool"),
-    ({"mass": 11.0}, "got a dict"),
-])
+@pytest.mark.parametrize(
+    "answer, words",
+    [
+        ("11.0", "not the text"),
+        ([11.0], "not a list holding one number"),
+        (None, "got a NoneType"),
+        (float("nan"), "not a finite number"),
+        (True, "got a bool"),
+        ({"mass": 11.0}, "got a dict"),
+    ],
+)
 def test_wrong_types_are_reported_as_such(answer, words):
     v = evaluate("ex12a", answer)
     assert v.status == "type" and words in v.message, v.message
@@ -414,6 +486,7 @@ def test_part_rejects_unknown_kind():
 
 # ------------------------------------------------------------- the bundle
 
+
 @pytest.fixture(scope="module")
 def bundle_zip(tmp_path_factory):
     from masslib.grading.bundle import write_bundle
@@ -426,15 +499,22 @@ def bundle_zip(tmp_path_factory):
 def test_bundle_holds_lessons_exercises_and_library_only(bundle_zip):
     with zipfile.ZipFile(bundle_zip) as zf:
         names = [n.split("/", 1)[1] for n in zf.namelist()]
-    assert all(n.startswith(("course/", "exercises/", "masslib/")) or n in
-               ("pyproject.toml", "README.md") for n in names)
+    assert all(
+        n.startswith(("course/", "exercises/", "masslib/")) or n in ("pyproject.toml", "README.md")
+        for n in names
+    )
     for p in sorted((ROOT / "course" / "lessons").glob("*.ipynb")):
         assert f"course/lessons/{p.name}" in names
     for p in sorted(EXERCISES.glob("ex*.ipynb")):
         assert f"exercises/{p.name}" in names
     assert "masslib/grading/checks.py" in names and "masslib/units.py" in names
-    assert not [n for n in names if n.startswith(("solutions", "tests")) or "/tests/" in n
-                or n.endswith((".pyc", ".nbi", ".nbc"))]
+    assert not [
+        n
+        for n in names
+        if n.startswith(("solutions", "tests"))
+        or "/tests/" in n
+        or n.endswith((".pyc", ".nbi", ".nbc"))
+    ]
 
 
 def test_bundle_contains_no_solution_or_hidden_test_text(bundle_zip):
@@ -458,9 +538,14 @@ def test_leak_scan_catches_planted_material():
     from masslib.grading.bundle import find_leaks
 
     region = build.solution_regions(
-        notebook.read(SOLUTIONS / "ex12_weight_mass.ipynb").cells[3].source)[0]
-    planted = {"a.ipynb": f"{build.BEGIN}\n".encode(), "b.py": region.encode(),
-               "c.md": b'expect_part(submission, "ex12a")', "d.md": b"fine"}
+        notebook.read(SOLUTIONS / "ex12_weight_mass.ipynb").cells[3].source
+    )[0]
+    planted = {
+        "a.ipynb": f"{build.BEGIN}\n".encode(),
+        "b.py": region.encode(),
+        "c.md": b'expect_part(submission, "ex12a")',
+        "d.md": b"fine",
+    }
     assert sorted({n for n, _ in find_leaks(planted)}) == ["a.ipynb", "b.py", "c.md"]
 
 
@@ -471,12 +556,19 @@ def test_self_check_works_from_the_unpacked_bundle_alone(bundle_zip, tmp_path):
     with zipfile.ZipFile(bundle_zip) as zf:
         zf.extractall(tmp_path)
     top = tmp_path / "mass-workbook"
-    code = ("import sys; sys.path.insert(0, sys.argv[1]); import masslib; "
-            "assert masslib.__file__.startswith(sys.argv[1]), masslib.__file__; "
-            "from masslib.grading import check; check('ex12a', 4260 / 386.4); "
-            "check('ex12a', 4260 / 32.2)")
-    out = subprocess.run([sys.executable, "-I", "-c", code, str(top)], capture_output=True,
-                         text=True, cwd=tmp_path, timeout=120)
+    code = (
+        "import sys; sys.path.insert(0, sys.argv[1]); import masslib; "
+        "assert masslib.__file__.startswith(sys.argv[1]), masslib.__file__; "
+        "from masslib.grading import check; check('ex12a', 4260 / 386.4); "
+        "check('ex12a', 4260 / 32.2)"
+    )
+    out = subprocess.run(
+        [sys.executable, "-I", "-c", code, str(top)],
+        capture_output=True,
+        text=True,
+        cwd=tmp_path,
+        timeout=120,
+    )
     assert out.returncode == 0, out.stderr
     lines = out.stdout.splitlines()
     assert lines[0].startswith("✔ ex12a: correct") and "slugs" in lines[1]
@@ -512,16 +604,19 @@ def test_kernel_engine_grades_like_the_default_engine(tmp_path):
     for name in ("ex12_weight_mass", "ex01_skid_speed"):
         (subs / f"ref__{name}.ipynb").write_bytes((SOLUTIONS / f"{name}.ipynb").read_bytes())
     (subs / "blank__ex12.ipynb").write_bytes((EXERCISES / "ex12_weight_mass.ipynb").read_bytes())
-    (subs / "loop__ex12.ipynb").write_text(make_bad_submission(_fixture("infinite_loop")),
-                                           encoding="utf-8")
-    book = grader.grade(subs, timeout_s=120.0, cell_timeout_s=3.0, guard_dirs=GUARD,
-                        engine="kernel")
+    (subs / "loop__ex12.ipynb").write_text(
+        make_bad_submission(_fixture("infinite_loop")), encoding="utf-8"
+    )
+    book = grader.grade(
+        subs, timeout_s=120.0, cell_timeout_s=3.0, guard_dirs=GUARD, engine="kernel"
+    )
     fb = grader.write(book, tmp_path / "gb.csv")
     assert book.points[("ref", "ex12")] == 4 and book.points[("ref", "ex01")] == 6
     assert book.points[("blank", "ex12")] == 0 and book.points[("loop", "ex12")] == 0
     assert "still raises NotImplementedError" in (fb / "blank.txt").read_text(encoding="utf-8")
-    assert "timeout: cell 4, line 1 did not finish within 3 s" in (
-        fb / "loop.txt").read_text(encoding="utf-8")
+    assert "timeout: cell 4, line 1 did not finish within 3 s" in (fb / "loop.txt").read_text(
+        encoding="utf-8"
+    )
 
 
 def test_network_is_blocked_below_python_when_the_system_allows(tmp_path):
@@ -529,13 +624,18 @@ def test_network_is_blocked_below_python_when_the_system_allows(tmp_path):
 
     # a fresh import of the C module brings back the original socket type: this bypasses
     # the Python-level block
-    code = ("import sys\ndel sys.modules['_socket']\nimport _socket\nreal = _socket.socket\n"
-            "try:\n    s = real(2, 1)\n    s.settimeout(1)\n"
-            "    s.connect(('192.0.2.1', 80))\n    outcome = 'connected'\n"
-            "except Exception as exc:\n"
-            "    outcome = f'{type(exc).__name__}:{getattr(exc, \"errno\", None)}'\n")
-    job = {"cells": [{"n": 1, "source": code}], "cell_timeout": 5.0,
-           "exercises": {"ex12": {"vars": ["outcome"], "probes": {}, "last": 0}}}
+    code = (
+        "import sys\ndel sys.modules['_socket']\nimport _socket\nreal = _socket.socket\n"
+        "try:\n    s = real(2, 1)\n    s.settimeout(1)\n"
+        "    s.connect(('192.0.2.1', 80))\n    outcome = 'connected'\n"
+        "except Exception as exc:\n"
+        "    outcome = f'{type(exc).__name__}:{getattr(exc, \"errno\", None)}'\n"
+    )
+    job = {
+        "cells": [{"n": 1, "source": code}],
+        "cell_timeout": 5.0,
+        "exercises": {"ex12": {"vars": ["outcome"], "probes": {}, "last": 0}},
+    }
     res = runner.run_job(job, timeout_s=20.0, mem_mb=1024)
     answers = next(m for m in res.messages if m["type"] == "answers")["answers"]
     assert answers["outcome"] != "connected"

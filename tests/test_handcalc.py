@@ -1,8 +1,10 @@
 """Hand calculations: eq 5-1, eqs 6-1/6-2, weighted friction."""
+
 import pytest
 
-from masslib import handcalc, units
-from masslib.examples import broadside
+from masslib import units
+from masslib.cases import broadside
+from masslib.physics import handcalc
 
 
 def test_eq_5_1_chevrolet_and_ford():
@@ -36,15 +38,18 @@ def test_combined_and_remaining_speed():
     assert handcalc.speed_after_skid_mph(10, 200, 0.7) == 0.0
 
 
-@pytest.mark.parametrize("call, word", [
-    (lambda: handcalc.skid_speed_mph(-5, 0.7), "distance_ft"),
-    (lambda: handcalc.skid_speed_mph(50, 3), "drag_factor"),
-    (lambda: handcalc.skid_speed_mph(50, 0.7, constant=15), "constant"),
-    (lambda: handcalc.separation_speed_mph(float("nan"), 50), "mu"),
-    (lambda: handcalc.weighted_friction((0.7,), (1, 2)), "same number"),
-    (lambda: handcalc.weighted_friction((0.7, 0.4), (0, 0)), "distances_ft"),
-    (lambda: handcalc.drag_factor_from_skid(30, 0), "distance_ft"),
-])
+@pytest.mark.parametrize(
+    "call, word",
+    [
+        (lambda: handcalc.skid_speed_mph(-5, 0.7), "distance_ft"),
+        (lambda: handcalc.skid_speed_mph(50, 3), "drag_factor"),
+        (lambda: handcalc.skid_speed_mph(50, 0.7, constant=15), "constant"),
+        (lambda: handcalc.separation_speed_mph(float("nan"), 50), "mu"),
+        (lambda: handcalc.weighted_friction((0.7,), (1, 2)), "same number"),
+        (lambda: handcalc.weighted_friction((0.7, 0.4), (0, 0)), "distances_ft"),
+        (lambda: handcalc.drag_factor_from_skid(30, 0), "distance_ft"),
+    ],
+)
 def test_bad_hand_input(call, word):
     with pytest.raises(ValueError, match=word):
         call()

@@ -1,11 +1,12 @@
 """CRASH: Table 5-10 from Table 5-9, conservation, restitution, singular cases."""
+
 import math
 
 import pytest
 
 from masslib import units
-from masslib.examples import REPORT, broadside
-from masslib.impact import SingularImpactError, recover_post_directions, solve_impact
+from masslib.cases import REPORT, broadside
+from masslib.physics.impact import SingularImpactError, recover_post_directions, solve_impact
 
 
 @pytest.fixture(scope="module")
@@ -26,7 +27,9 @@ def test_table_5_10_impact_speeds_and_directions(result):
 
 def test_table_5_10_impulse_moment_arms_restitution(result):
     assert result.impulse_lbf_s == pytest.approx(6721.4, rel=0.001)  # Table 5-10: 6721.4 lbf·s
-    assert result.restitution_report == pytest.approx(0.158, abs=0.0005)  # Table 5-10, report's definition
+    assert result.restitution_report == pytest.approx(
+        0.158, abs=0.0005
+    )  # Table 5-10, report's definition
     assert result.moment_arm_in[0] == pytest.approx(-1.23, abs=0.005)  # Table 5-10
     # h2 = 2.34 in the table; the box inertia assumption gives 2.32 (errata: within about 1 %)
     assert result.moment_arm_in[1] == pytest.approx(2.34, rel=0.012)
@@ -40,8 +43,12 @@ def test_restitution_along_impulse_is_about_0_146(result):
 
 
 def test_recovered_separation_directions_reproduce_published_impulse(case):
-    sols = recover_post_directions(mass=(9.96, 9.64), impact_speed_mph=(68.2, 4.78),
-                                   heading_deg=(90, 182), post_speed_mph=(30, 40))
+    sols = recover_post_directions(
+        mass=(9.96, 9.64),
+        impact_speed_mph=(68.2, 4.78),
+        heading_deg=(90, 182),
+        post_speed_mph=(30, 40),
+    )
     assert len(sols) == 2
     best = min(sols, key=lambda s: abs(s[2] - 6721.4))
     assert best[2] == pytest.approx(6721.4, rel=0.001)
@@ -49,17 +56,31 @@ def test_recovered_separation_directions_reproduce_published_impulse(case):
 
 
 def _momentum(m, speed_mph, dir_deg):
-    px = sum(mi * units.mph_to_in_s(v) * math.cos(math.radians(d)) for mi, v, d in zip(m, speed_mph, dir_deg))
-    py = sum(mi * units.mph_to_in_s(v) * math.sin(math.radians(d)) for mi, v, d in zip(m, speed_mph, dir_deg))
+    px = sum(
+        mi * units.mph_to_in_s(v) * math.cos(math.radians(d))
+        for mi, v, d in zip(m, speed_mph, dir_deg)
+    )
+    py = sum(
+        mi * units.mph_to_in_s(v) * math.sin(math.radians(d))
+        for mi, v, d in zip(m, speed_mph, dir_deg)
+    )
     return px, py
 
 
-@pytest.mark.parametrize("post", [((30, 85.9), (40, 100.1)), ((12, 10), (25, 60)), ((50, 200), (5, 300))])
+@pytest.mark.parametrize(
+    "post", [((30, 85.9), (40, 100.1)), ((12, 10), (25, 60)), ((50, 200), (5, 300))]
+)
 def test_linear_momentum_conserved_to_1e_9(post):
     m, inertia = (9.96, 7.5), (43000.0, 30000.0)
     (s1, d1), (s2, d2) = post
-    r = solve_impact(mass=m, yaw_inertia=inertia, post_speed_mph=(s1, s2), post_direction_deg=(d1, d2),
-                     post_yaw_rate_deg_s=(-11, 25), heading_deg=(90, 182))
+    r = solve_impact(
+        mass=m,
+        yaw_inertia=inertia,
+        post_speed_mph=(s1, s2),
+        post_direction_deg=(d1, d2),
+        post_yaw_rate_deg_s=(-11, 25),
+        heading_deg=(90, 182),
+    )
     before = _momentum(m, r.impact_speed_mph, r.heading_deg)
     after = _momentum(m, (s1, s2), (d1, d2))
     scale = math.hypot(*after)
@@ -89,20 +110,38 @@ def test_energy_loss_is_positive_for_the_broadside(result):
 
 def test_near_collinear_approach_is_refused_with_reason():
     with pytest.raises(SingularImpactError, match=r"sin\(θ2o − θ1o\)") as e:
-        solve_impact(mass=(10, 10), yaw_inertia=(4e4, 4e4), post_speed_mph=(20, 30),
-                     post_direction_deg=(0, 0), post_yaw_rate_deg_s=(0, 0), heading_deg=(0, 180.5))
+        solve_impact(
+            mass=(10, 10),
+            yaw_inertia=(4e4, 4e4),
+            post_speed_mph=(20, 30),
+            post_direction_deg=(0, 0),
+            post_yaw_rate_deg_s=(0, 0),
+            heading_deg=(0, 180.5),
+        )
     assert isinstance(e.value, ValueError)
     assert "collinear" in str(e.value)
 
 
-@pytest.mark.parametrize("kw, word", [
-    (dict(mass=(0, 9.6)), "mass"), (dict(mass=(-1, 9.6)), "mass"),
-    (dict(yaw_inertia=(0, 3e4)), "yaw_inertia"), (dict(post_speed_mph=(30, float("nan"))), "post_speed_mph"),
-    (dict(heading_deg=(90, float("inf"))), "heading_deg"), (dict(mass=5.0), "mass"),
-])
+@pytest.mark.parametrize(
+    "kw, word",
+    [
+        (dict(mass=(0, 9.6)), "mass"),
+        (dict(mass=(-1, 9.6)), "mass"),
+        (dict(yaw_inertia=(0, 3e4)), "yaw_inertia"),
+        (dict(post_speed_mph=(30, float("nan"))), "post_speed_mph"),
+        (dict(heading_deg=(90, float("inf"))), "heading_deg"),
+        (dict(mass=5.0), "mass"),
+    ],
+)
 def test_bad_impact_input(kw, word):
-    args = dict(mass=(9.96, 9.64), yaw_inertia=(43000, 35800), post_speed_mph=(30, 40),
-                post_direction_deg=(85.9, 100.1), post_yaw_rate_deg_s=(-11, 25), heading_deg=(90, 182))
+    args = dict(
+        mass=(9.96, 9.64),
+        yaw_inertia=(43000, 35800),
+        post_speed_mph=(30, 40),
+        post_direction_deg=(85.9, 100.1),
+        post_yaw_rate_deg_s=(-11, 25),
+        heading_deg=(90, 182),
+    )
     args.update(kw)
     with pytest.raises(ValueError, match=word):
         solve_impact(**args)

@@ -1,4 +1,5 @@
 """Lesson 06 panel: the broadside post-crash iteration redraws and reruns CRASH."""
+
 import pytest
 
 from masslib.interactive.broadside import build_broadside_panel, rest_miss_ft

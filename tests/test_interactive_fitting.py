@@ -1,4 +1,5 @@
 """Lesson 13 panel: replaying the fit's recorded runs redraws the scene and the cost."""
+
 import pytest
 
 from masslib.interactive.fitting import build_fitting_panel

@@ -1,4 +1,5 @@
 """Lesson 05 panel: the interactive classification table (Tables 4-1 … 4-3)."""
+
 import pytest
 
 from masslib.interactive.impact import PRESETS, build_classification_panel, momentum_vectors

@@ -1,4 +1,5 @@
 """The lesson widget panel redraws when a control changes."""
+
 import ipywidgets as widgets
 
 from masslib.interactive.panel import Panel

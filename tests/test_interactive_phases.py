@@ -1,8 +1,9 @@
 """Lesson 01 phases panel: sliders rerun TRAJECT and CRASH; the read-out follows masslib."""
+
 import pytest
 from matplotlib.figure import Figure
 
-from masslib.examples import broadside
+from masslib.cases import broadside
 from masslib.interactive.phases import build_phases_panel, draw_scene, run_phases
 
 

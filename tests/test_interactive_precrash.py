@@ -1,8 +1,14 @@
 """Lesson 10 panel: pre-crash iteration on the initial speed and the final time (synthetic skid)."""
+
 import pytest
 
-from masslib.interactive.precrash import (SYNTHETIC_SKID_FT, build_precrash_panel, match_impact,
-                                          mismatch, run_precrash)
+from masslib.interactive.precrash import (
+    SYNTHETIC_SKID_FT,
+    build_precrash_panel,
+    match_impact,
+    mismatch,
+    run_precrash,
+)
 
 
 @pytest.fixture(scope="module")
@@ -21,7 +27,7 @@ def test_final_time_slider_moves_the_end_point(panel):
     panel.controls["t_end_s"].value = 0.5
     d1, v1 = panel.errors
     assert panel.png() != before
-    assert d1 > d0 and v1 < v0          # later: further along, slower
+    assert d1 > d0 and v1 < v0  # later: further along, slower
     assert panel.last.t_s[-1] == pytest.approx(0.5)
     assert not panel.last.stopped
 

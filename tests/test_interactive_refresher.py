@@ -1,4 +1,5 @@
 """Lesson 12 panel: the veterans' self-test judges answers and reveals them on request."""
+
 import pytest
 
 from masslib.interactive.refresher import QUESTIONS, build_self_test, judge
@@ -15,12 +16,12 @@ def _pick(key):
 
 def test_questions_follow_the_report(panel):
     by_key = {q.key: q.answer() for q in QUESTIONS}
-    assert by_key["separation"] == pytest.approx(44.0, abs=0.05)      # eq 5-1, 44.0 mph
-    assert by_key["weighted"] == pytest.approx(0.65)                   # chapter V Ford
-    assert by_key["restitution"] == pytest.approx(0.146, abs=0.001)    # errata: 0.146, not 0.158
-    assert by_key["filter"] == pytest.approx(0.0476, abs=1e-4)         # errata eq 6-12
-    assert by_key["worst"] == pytest.approx(5.47, abs=0.01)            # errata: 5.47 s
-    assert by_key["beta"] == pytest.approx(0.875)                      # corrected eq 3-22
+    assert by_key["separation"] == pytest.approx(44.0, abs=0.05)  # eq 5-1, 44.0 mph
+    assert by_key["weighted"] == pytest.approx(0.65)  # chapter V Ford
+    assert by_key["restitution"] == pytest.approx(0.146, abs=0.001)  # errata: 0.146, not 0.158
+    assert by_key["filter"] == pytest.approx(0.0476, abs=1e-4)  # errata eq 6-12
+    assert by_key["worst"] == pytest.approx(5.47, abs=0.01)  # errata: 5.47 s
+    assert by_key["beta"] == pytest.approx(0.875)  # corrected eq 3-22
 
 
 def test_answer_is_judged_and_picture_changes(panel):
@@ -29,7 +30,7 @@ def test_answer_is_judged_and_picture_changes(panel):
     before = panel.png()
     panel.controls["answer"].value = "44.0"
     assert panel.status == "right" and "correct" in panel.readout.value
-    panel.controls["answer"].value = "64.6"       # ft/s, not mph
+    panel.controls["answer"].value = "64.6"  # ft/s, not mph
     assert panel.status == "wrong"
     panel.controls["question"].value = _pick("beta")
     assert panel.png() != before
@@ -41,7 +42,7 @@ def test_reveal_shows_value_and_explanation(panel):
     panel.controls["question"].value = _pick("restitution")
     panel.controls["reveal"].value = True
     assert "Answer: 0.1465" in panel.readout.value and "0.158" in panel.readout.value
-    panel.controls["answer"].value = "0.158"      # the report's scalar definition is rejected
+    panel.controls["answer"].value = "0.158"  # the report's scalar definition is rejected
     assert panel.status == "wrong"
 
 

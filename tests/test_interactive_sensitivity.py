@@ -1,4 +1,5 @@
 """Lesson 11 panel: what-if sliders rerun the forward chain and redraw."""
+
 import pytest
 
 from masslib.interactive.sensitivity import build_sensitivity_panel, what_if

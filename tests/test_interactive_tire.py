@@ -1,11 +1,17 @@
-"""Lesson 03 tire panels: controls redraw the picture; read-outs follow masslib.tire."""
+"""Lesson 03 tire panels: controls redraw the picture; read-outs follow masslib.physics.tire."""
+
 import math
 
 import pytest
 
-from masslib import tire
-from masslib.interactive.tire import (DEFAULT_LOAD_LBF, build_friction_circle, build_lateral_curve,
-                                      saturation_slip_deg, wheel_forces)
+from masslib.interactive.tire import (
+    DEFAULT_LOAD_LBF,
+    build_friction_circle,
+    build_lateral_curve,
+    saturation_slip_deg,
+    wheel_forces,
+)
+from masslib.physics import tire
 
 
 def test_wheel_forces_returns_the_requested_slip_angle_eq_3_14():
@@ -28,9 +34,16 @@ def test_slip_slider_changes_lateral_force_as_tire_forces():
     before = panel.png()
     panel.controls["slip_angle_deg"].value = 8.0
     assert panel.png() != before
-    fc, fl, _ = tire.tire_forces(528.0 * math.cos(math.radians(-8.0)),
-                                 528.0 * math.sin(math.radians(-8.0)), 0.0, DEFAULT_LOAD_LBF,
-                                 0.75, 0.0, 118.33, 0.0)
+    fc, fl, _ = tire.tire_forces(
+        528.0 * math.cos(math.radians(-8.0)),
+        528.0 * math.sin(math.radians(-8.0)),
+        0.0,
+        DEFAULT_LOAD_LBF,
+        0.75,
+        0.0,
+        118.33,
+        0.0,
+    )
     assert fc == 0.0
     assert f"F_L = {fl:.0f} lbf" in panel.readout.value
 

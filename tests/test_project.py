@@ -1,4 +1,5 @@
 """The project's promises about itself: README commands, CI, clean notebooks, lesson map."""
+
 import json
 import re
 from pathlib import Path
@@ -25,8 +26,11 @@ def test_ci_runs_the_readme_test_command_verbatim():
 
 
 def test_committed_notebooks_have_no_outputs():
-    for nb_path in list((REPO / "course").rglob("*.ipynb")) + list((REPO / "exercises").glob("*.ipynb")) \
-            + list((REPO / "solutions").glob("*.ipynb")):
+    for nb_path in (
+        list((REPO / "course").rglob("*.ipynb"))
+        + list((REPO / "exercises").glob("*.ipynb"))
+        + list((REPO / "solutions").glob("*.ipynb"))
+    ):
         nb = json.loads(nb_path.read_text())
         for cell in nb["cells"]:
             if cell["cell_type"] == "code":

@@ -4,14 +4,15 @@ Expected packets are written by hand from Table 5-1 (course-defined layout,
 shared/notes/devices.md §2.1) and the broadside inputs of Tables 5-5 to 5-9;
 the final CRASH screen is checked against Table 5-10.
 """
+
 import io
 import json
 from contextlib import redirect_stdout
 
 import pytest
 
-from masslib.examples.session import broadside_session
-from masslib import workstation_cli
+from masslib.cases.session import broadside_session
+from masslib.cli import workstation as workstation_cli
 
 
 @pytest.fixture(scope="module")
@@ -74,7 +75,7 @@ def test_packet_order_follows_the_walk_through(session):
     p = session.packets
     first_position = next(i for i, x in enumerate(p) if x.startswith("1F 01"))
     order = [p.index(x) for x in ("43 01", "35 14", "34 0A", "20 10 27 AC 0D")] + [first_position]
-    assert order == sorted(order)          # image area, scale, impact point before positions
+    assert order == sorted(order)  # image area, scale, impact point before positions
     assert p[-1] == "3A" and p.count("39") == 3 and p.count("41 01") == 5
 
 
@@ -105,11 +106,11 @@ def test_crash_screen_shows_table_5_10(session):
     assert screen[0].startswith("CRASH OUTPUT") and all(len(s) <= 32 for s in screen)
     v = screen_values(screen)
     v1, v2 = v["IMPACT MPH"]
-    assert v1 == pytest.approx(68.2, abs=1.0)            # Table 5-10
-    assert v2 == pytest.approx(4.78, abs=1.0)            # Table 5-10
-    assert v["IMPACT DIR DEG"] == [90.0, 182.0]          # Table 5-10
-    assert v["IMPULSE LB-SEC"][0] == pytest.approx(6721.4, rel=0.02)   # Table 5-10
-    assert v["RESTITUTION"][0] == pytest.approx(0.158, abs=0.003)      # Table 5-10, report definition
+    assert v1 == pytest.approx(68.2, abs=1.0)  # Table 5-10
+    assert v2 == pytest.approx(4.78, abs=1.0)  # Table 5-10
+    assert v["IMPACT DIR DEG"] == [90.0, 182.0]  # Table 5-10
+    assert v["IMPULSE LB-SEC"][0] == pytest.approx(6721.4, rel=0.02)  # Table 5-10
+    assert v["RESTITUTION"][0] == pytest.approx(0.158, abs=0.003)  # Table 5-10, report definition
     h1, h2 = v["MOMENT ARM IN"]
     assert h1 == pytest.approx(-1.23, abs=0.05) and h2 == pytest.approx(2.34, abs=0.05)
     assert session.crash["impact_speed_mph"][0] == pytest.approx(v1, abs=0.01)
@@ -117,23 +118,26 @@ def test_crash_screen_shows_table_5_10(session):
 
 def test_iteration_brings_the_ford_to_its_rest_position(session):
     first, it1, it2 = session.rest_positions_ft
-    rest = [(7.8, 75.9), (-13.6, 94.3)]   # reconstructed scene rest positions
+    rest = [(7.8, 75.9), (-13.6, 94.3)]  # reconstructed scene rest positions
     dist = lambda a, b: ((a[0] - b[0]) ** 2 + (a[1] - b[1]) ** 2) ** 0.5  # noqa: E731
     assert dist(it2[1], rest[1]) < 1.5 and dist(it2[0], rest[0]) < 1.5
-    assert dist(it1[1], rest[1]) > 50        # free rear wheels: nowhere near (errata)
-    assert dist(first[0], rest[0]) > 50      # the eq 5-1 speed overshoots
+    assert dist(it1[1], rest[1]) > 50  # free rear wheels: nowhere near (errata)
+    assert dist(first[0], rest[0]) > 50  # the eq 5-1 speed overshoots
 
 
 def test_library_at_the_end(session):
-    assert session.files == [{"file": 1, "data": True, "pre": "none", "post": "current",
-                               "crash": "current"}]
+    assert session.files == [
+        {"file": 1, "data": True, "pre": "none", "post": "current", "crash": "current"}
+    ]
 
 
 def test_cli_json(tmp_path):
     buf = io.StringIO()
     with redirect_stdout(buf):
-        assert workstation_cli.main(["--replay", "broadside", "--json",
-                                     "--library", str(tmp_path)]) == 0
+        assert (
+            workstation_cli.main(["--replay", "broadside", "--json", "--library", str(tmp_path)])
+            == 0
+        )
     out = json.loads(buf.getvalue())
     assert set(out) >= {"packets", "beeps", "crash", "files"}
     assert "28 01 45 02" in out["packets"] and out["files"][0]["file"] == 1
@@ -141,16 +145,16 @@ def test_cli_json(tmp_path):
     assert (tmp_path / "mass_001.crash.json").is_file()
 
 
-
 def test_pre_crash_area_execute_and_combined_display(session, tmp_path):
     import shutil
+
     from masslib.workstation import MassOS
 
     lib = tmp_path / "lib"
     shutil.copytree(session.workstation.os.library.directory, lib)
     os_ = MassOS(lib)
     assert os_.old(1).ok and os_.pre_crash_mode().ok
-    os_.command(0x30, 1000)                                   # final time 1 s (x 1000)
+    os_.command(0x30, 1000)  # final time 1 s (x 1000)
     os_.command(0x2F, 10)
     for v, (x, y, heading, speed) in ((1, (0, -5000, 90, 700)), (2, (3000, 0, -178, 100))):
         os_.command(0x1F, x, y, vehicle=v)
@@ -163,8 +167,13 @@ def test_pre_crash_area_execute_and_combined_display(session, tmp_path):
     assert r.ok, r.message
     pre = os_.load_output(1, "pre")
     assert pre["tracks"][0]["t_s"][-1] == pytest.approx(1.0)
-    assert os_.library.status(1) == {"file": 1, "data": True, "pre": "current",
-                                     "post": "stale", "crash": "stale"}
+    assert os_.library.status(1) == {
+        "file": 1,
+        "data": True,
+        "pre": "current",
+        "post": "stale",
+        "crash": "stale",
+    }
     g = os_.gdu
     g.special("PR")
     assert g.state == "SHOW" and g.playback.kind == "pre"
@@ -177,18 +186,20 @@ def test_pre_crash_area_execute_and_combined_display(session, tmp_path):
 # ---------------------------------------------------------------- notebook front ends
 def test_tablet_panel_click_becomes_a_pick(tmp_path):
     from matplotlib.backend_bases import MouseEvent
+
+    from masslib.devices.workstation import tablet as tb
     from masslib.interactive.workstation import TabletPanel
     from masslib.workstation import Workstation
-    from masslib.workstation.drawing import broadside_drawing
-    from masslib.devices import tablet as tb
+    from masslib.cases.session import broadside_drawing
 
     panel = TabletPanel(Workstation(tmp_path), broadside_drawing())
     before = panel.image.value
     canvas = panel.figure.canvas
     for cell in (0x43, "4", "ENTER"):
         x, y = panel.ax.transData.transform(tb.cell_centre_in(cell))
-        canvas.callbacks.process("button_press_event",
-                                 MouseEvent("button_press_event", canvas, x, y, button=1))
+        canvas.callbacks.process(
+            "button_press_event", MouseEvent("button_press_event", canvas, x, y, button=1)
+        )
     assert [p.hex(" ").upper() for p in panel.ws.packets] == ["43 04"]
     assert "43 04" in panel.log.value and panel.image.value != before
 

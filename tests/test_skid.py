@@ -1,8 +1,9 @@
 """Skid-test analysis (chapter VI): recalibration, integration, site curves, μ(V).
 
 All accelerometer data here is synthetic (the emulator of
-masslib.devices.accelerometer), so the truth is known.
+masslib.devices.skid_logger.accelerometer), so the truth is known.
 """
+
 import math
 
 import numpy as np
@@ -10,11 +11,11 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from masslib import skid
-from masslib.devices import accel_physics as phys
-from masslib.devices.accelerometer import LoggerUnit, SITE_ONE, SITE_TWO, SkidRun
-from masslib.devices.tape_errors import RamImageError
-from masslib.tire import FrictionCurve
+from masslib.devices.skid_logger import accel_physics as phys
+from masslib.devices.skid_logger.accelerometer import SITE_ONE, SITE_TWO, LoggerUnit, SkidRun
+from masslib.devices.skid_logger.tape_errors import RamImageError
+from masslib.physics.tire import FrictionCurve
+from masslib.skidlab import analysis as skid
 from masslib.units import G_FT_S2
 from masslib.validate import InputError
 
@@ -31,13 +32,13 @@ def field_test(site, speed, volts, seed, **bounce):
 def site_two():
     out = []
     for k, (v, volts) in enumerate(SITE_TWO_RUNS):
-        img, truth = field_test(SITE_TWO, v, volts, 10 + k, bounce_drop_prob=0.08,
-                                bounce_blanks=4)
+        img, truth = field_test(SITE_TWO, v, volts, 10 + k, bounce_drop_prob=0.08, bounce_blanks=4)
         out.append((skid.analyze_ram_image(img, skid_length_ft=truth.skid_mark_ft), truth))
     return out
 
 
 # --- formulas ------------------------------------------------------------
+
 
 def test_eq_6_2_mu_from_skid_length():
     assert skid.mu_from_skid(30, 40, constant=30) == pytest.approx(0.75)  # eq 6-2 as printed
@@ -50,8 +51,7 @@ def test_eq_6_2_mu_from_skid_length():
 
 
 def test_mu_from_calibration_bytes():
-    assert skid.mu_series([0x0A, 0x6C, 0xCD], 0x0A, 0xCD) == pytest.approx(
-        [0.0, 98 / 195, 1.0])
+    assert skid.mu_series([0x0A, 0x6C, 0xCD], 0x0A, 0xCD) == pytest.approx([0.0, 98 / 195, 1.0])
     with pytest.raises(InputError, match="one_g"):
         skid.mu_series([1], 0x20, 0x20)
 
@@ -73,6 +73,7 @@ def test_fifth_wheel_factor_in_analysis():
 
 
 # --- one test --------------------------------------------------------------
+
 
 def test_recalibration_recovers_true_onset_speed(site_two):
     for a, truth in site_two:
@@ -164,11 +165,13 @@ def test_speed_override_and_incomplete_skid():
 
 def test_analysis_as_dict_is_json_ready(site_two):
     import json
+
     d = site_two[0][0].as_dict()
     assert json.loads(json.dumps(d))["one_g_range"] == list(site_two[0][0].one_g_range)
 
 
 # --- site: curve, Fig. 6-33, μ(V) -------------------------------------------
+
 
 def true_distance_to_stop(surface, v_mph):
     v = np.linspace(1e-3, v_mph * 22 / 15, 3000)
@@ -180,8 +183,9 @@ def test_site_curve_follows_the_surface(site_two):
     assert curve.max_tested_mph == pytest.approx(max(a.speed_mph_t[0] for a, _ in site_two))
     assert np.all(np.diff(curve.distance_ft) >= 0)
     for v in (15.0, 30.0):
-        assert curve.distance_at(v)[0] == pytest.approx(true_distance_to_stop(SITE_TWO, v),
-                                                        rel=0.04)
+        assert curve.distance_at(v)[0] == pytest.approx(
+            true_distance_to_stop(SITE_TWO, v), rel=0.04
+        )
 
 
 def test_fig_6_33_estimate_and_extrapolation_flag(site_two):
@@ -205,21 +209,29 @@ def test_measured_friction_curve_for_traject(site_two):
 
 
 def test_measured_curve_drives_traject(site_two):
-    trajectory = pytest.importorskip("masslib.trajectory")
-    vehicle_mod = pytest.importorskip("masslib.vehicle")
+    trajectory = pytest.importorskip("masslib.physics.trajectory")
+    vehicle_mod = pytest.importorskip("masslib.physics.vehicle")
     curve = skid.measured_friction_curve([a for a, _ in site_two])
-    car = vehicle_mod.Vehicle.from_weight(name="test car (synthetic)", weight_lbf=4000,
-                                          a_in=55.0, b_in=59.0, tread_in=62.0,
-                                          front_bumper_in=100.0, rear_bumper_in=110.0,
-                                          width_in=78.0,
-                                          cornering_stiffness_lbf_per_deg=(150,) * 4)
-    traj = trajectory.simulate(car, speed_mph=30.0, heading_deg=0.0,
-                               tractive_effort_pct=(-100,) * 4, mu=curve)
+    car = vehicle_mod.Vehicle.from_weight(
+        name="test car (synthetic)",
+        weight_lbf=4000,
+        a_in=55.0,
+        b_in=59.0,
+        tread_in=62.0,
+        front_bumper_in=100.0,
+        rear_bumper_in=110.0,
+        width_in=78.0,
+        cornering_stiffness_lbf_per_deg=(150,) * 4,
+    )
+    traj = trajectory.simulate(
+        car, speed_mph=30.0, heading_deg=0.0, tractive_effort_pct=(-100,) * 4, mu=curve
+    )
     assert traj.stopped
     assert traj.distance_ft == pytest.approx(true_distance_to_stop(SITE_TWO, 30.0), rel=0.06)
 
 
 # --- fuzzing -------------------------------------------------------------------
+
 
 @pytest.fixture(scope="module")
 def good_image():
@@ -248,9 +260,11 @@ def test_fuzz_analysis_raises_only_documented_errors(good_image, data):
 
 # --- lesson widgets -------------------------------------------------------------
 
+
 def test_recalibration_panel_reacts():
+    from masslib.cases.skidtest import skid_site_two
     from masslib.interactive.skid import recalibration_panel
-    from masslib.examples.skidtest import skid_site_two
+
     s = skid_site_two()
     p = recalibration_panel(s)
     before = p.png()
@@ -264,6 +278,7 @@ def test_recalibration_panel_reacts():
 
 def test_site_estimate_panel_reacts():
     from masslib.interactive.skid import site_estimate_panel
+
     p = site_estimate_panel()
     before, text = p.png(), p.readout.value
     p.set(skid_length_ft=240.0)
@@ -284,6 +299,7 @@ def test_record_without_valid_one_g_still_recalibrates():
 
 def test_keypad_panel_presses_keys():
     from masslib.interactive.skid import keypad_panel
+
     p = keypad_panel(seed=3)
     blank = p.png()
     assert p.unit.display == "8000FB"

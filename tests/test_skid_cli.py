@@ -1,12 +1,13 @@
 """``python -m masslib skidtest``: the emulated June 1982 series (synthetic)."""
+
 import json
 import subprocess
 import sys
 
 import pytest
 
-from masslib import skid_cli
-from masslib.examples import skidtest
+from masslib.cases import skidtest
+from masslib.cli import skidtest as skid_cli
 
 
 def test_json_is_a_list_of_one_object_per_site_two_test(capsys):
@@ -28,8 +29,12 @@ def test_table_output(capsys):
     assert skid_cli.main([]) == 0
     out = capsys.readouterr().out
     assert "SITE TWO" in out and "synthetic" in out
-    for row in ("1. Initial Velocity", "3. Calibration Range Adjust",
-                "7. Initial Velocity Using 5th-Wheel Energy", "8. Calculated Distance"):
+    for row in (
+        "1. Initial Velocity",
+        "3. Calibration Range Adjust",
+        "7. Initial Velocity Using 5th-Wheel Energy",
+        "8. Calculated Distance",
+    ):
         assert row in out
     assert "Fig. 6-33" in out and "mph" in out
 
@@ -49,6 +54,10 @@ def test_session_shape():
 
 
 def test_module_entry_point():
-    out = subprocess.run([sys.executable, "-m", "masslib", "skidtest", "--json"],
-                         capture_output=True, text=True, check=True).stdout
+    out = subprocess.run(
+        [sys.executable, "-m", "masslib", "skidtest", "--json"],
+        capture_output=True,
+        text=True,
+        check=True,
+    ).stdout
     assert len(json.loads(out)) == 3

@@ -4,14 +4,20 @@ Packet layouts are the course-defined reconstruction of Table 5-1
 (shared/notes/devices.md §2.1); the expected bytes below are written by hand
 from that table, not produced by the code under test.
 """
+
 import math
 
 import pytest
-from hypothesis import given, settings, strategies as st
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
-from masslib.devices import tablet as tb
-from masslib.devices.tablet_controller import (
-    COMMANDS, TabletController, hexbytes, unpack_values)
+from masslib.devices.workstation import tablet as tb
+from masslib.devices.workstation.tablet_controller import (
+    COMMANDS,
+    TabletController,
+    hexbytes,
+    unpack_values,
+)
 
 
 def make():
@@ -97,19 +103,22 @@ def test_decoders_never_raise_on_noise(data):
 # ---------------------------------------------------------------- Table 5-1 packets
 # Device notes §2.1 worked example, broadside vehicle 1 (Tables 5-5 to 5-7).
 BROADSIDE_NUMERIC = [
-    ((0x43, 1), "43 01"),                      # new file 1
-    ((0x32, 2), "32 02 00"),                   # two vehicles
-    ((0x28, 581), "28 01 45 02"),              # c.g. to front axle 58.1 in (Table 5-5)
-    ((0x25, 996), "25 01 E4 03"),              # mass 9.96 lbf s^2/in (Table 5-5)
-    ((0x07, 11833, 11833, 11833, 11833),
-     "07 01 01 39 2E 39 2E 39 2E 39 2E"),      # cornering stiffness 118.33 lbf/deg
-    ((0x0D, -1000, -1000, 0, 0),
-     "0D 01 01 18 FC 18 FC 00 00 00 00"),      # tractive effort, front locked (Table 5-6)
-    ((0x09, 75, 75, 75, 75),
-     "09 01 01 4B 00 4B 00 4B 00 4B 00"),      # friction 0.75 (Table 5-7)
-    ((0x08, -20), "08 01 01 EC FF"),           # velocity correction -0.0002 s/in (Table 5-7)
-    ((0x1C, 440), "1C 01 B8 01"),              # initial velocity 44.0 mph (eq 5-1)
-    ((0x1B, -100), "1B 01 9C FF"),             # initial yaw rate -10 deg/s
+    ((0x43, 1), "43 01"),  # new file 1
+    ((0x32, 2), "32 02 00"),  # two vehicles
+    ((0x28, 581), "28 01 45 02"),  # c.g. to front axle 58.1 in (Table 5-5)
+    ((0x25, 996), "25 01 E4 03"),  # mass 9.96 lbf s^2/in (Table 5-5)
+    (
+        (0x07, 11833, 11833, 11833, 11833),
+        "07 01 01 39 2E 39 2E 39 2E 39 2E",
+    ),  # cornering stiffness 118.33 lbf/deg
+    (
+        (0x0D, -1000, -1000, 0, 0),
+        "0D 01 01 18 FC 18 FC 00 00 00 00",
+    ),  # tractive effort, front locked (Table 5-6)
+    ((0x09, 75, 75, 75, 75), "09 01 01 4B 00 4B 00 4B 00 4B 00"),  # friction 0.75 (Table 5-7)
+    ((0x08, -20), "08 01 01 EC FF"),  # velocity correction -0.0002 s/in (Table 5-7)
+    ((0x1C, 440), "1C 01 B8 01"),  # initial velocity 44.0 mph (eq 5-1)
+    ((0x1B, -100), "1B 01 9C FF"),  # initial yaw rate -10 deg/s
 ]
 
 
@@ -124,9 +133,9 @@ def test_table_5_1_numeric_packets_byte_exact(entry, expected):
 def test_background_point_and_buzz():
     ctl = make()
     ctl.press(0x35)
-    ctl.pick(20.0, 3.0)                        # A = 20
+    ctl.pick(20.0, 3.0)  # A = 20
     ctl.press(0x2D)
-    ctl.pick(5.0, 3.0)                         # U = 5*2000/20 = 500, V = 300
+    ctl.pick(5.0, 3.0)  # U = 5*2000/20 = 500, V = 300
     ctl.press("TERM-BG")
     assert [hexbytes(p) for p in ctl.packets] == ["35 14", "2D F4 01 2C 01", "2C"]
     assert kinds(ctl)[-1] == "buzz"
@@ -134,10 +143,10 @@ def test_background_point_and_buzz():
 
 def test_positions_relative_to_impact_point():
     ctl = make()
-    scene_setup(ctl)                           # A 20, 10 ft/in, impact at (10, 5) in
+    scene_setup(ctl)  # A 20, 10 ft/in, impact at (10, 5) in
     command(ctl, "VEH2")
     ctl.press(0x1F)
-    ctl.pick(11.5, 4.0)                        # +15 ft, -10 ft
+    ctl.pick(11.5, 4.0)  # +15 ft, -10 ft
     # 20h: X' = 100*10*10 = 10000 = 2710h, Y' = 5000 = 1388h
     assert hexbytes(ctl.packets[2]) == "20 10 27 88 13"
     assert hexbytes(ctl.packets[3]) == "1F 02 DC 05 18 FC"
@@ -149,7 +158,7 @@ def test_direction_from_two_picks():
     ctl.press(0x1E)
     ctl.pick(10.0, 5.0)
     ctl.pick(10.0 + math.cos(math.radians(182)), 5.0 + math.sin(math.radians(182)))
-    assert hexbytes(ctl.packets[-1]) == "1E 01 4E FF"   # -178 deg == 182 deg
+    assert hexbytes(ctl.packets[-1]) == "1E 01 4E FF"  # -178 deg == 182 deg
 
 
 def test_zone_boundary_packet_has_vehicle_and_zone():
@@ -179,9 +188,9 @@ def test_positions_need_area_scale_and_impact_first():
 
 def test_out_of_range_value_long_beep_and_reset():
     ctl = make()
-    command(ctl, 0x32, 3)                      # Table 5-1: 1..2 vehicles
+    command(ctl, 0x32, 3)  # Table 5-1: 1..2 vehicles
     assert kinds(ctl)[-1] == "long" and ctl.packets == [] and ctl.state == "IDLE"
-    command(ctl, 0x34, 0)                      # scale 0 ft/in is meaningless
+    command(ctl, 0x34, 0)  # scale 0 ft/in is meaningless
     assert kinds(ctl)[-1] == "long"
     command(ctl, 0x41, 256)
     assert kinds(ctl)[-1] == "long" and ctl.packets == []
@@ -225,7 +234,7 @@ def test_keypad_without_command_and_stray_pick():
     ctl.press("5")
     x, y = tb.cell_centre_in(0x43)
     ctl.pick(x + 0.47, y)
-    ctl.pick(5.0, 5.0)                         # graphic pick with no command
+    ctl.pick(5.0, 5.0)  # graphic pick with no command
     assert kinds(ctl) == ["long", "long", "long"] and ctl.packets == []
 
 

@@ -1,4 +1,5 @@
 """Kansas City Standard cassette: encoder, decoder, lab reader (devices.md §6)."""
+
 import wave
 
 import numpy as np
@@ -6,8 +7,8 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from masslib.devices import accel_ram, tape
-from masslib.devices.kcs_decode import decode_samples
+from masslib.devices.skid_logger import accel_ram, tape
+from masslib.devices.skid_logger.kcs_decode import decode_samples
 
 FS = 48000
 PAYLOAD = np.random.default_rng(7).integers(0, 256, 300, dtype=np.uint8).tobytes()
@@ -28,10 +29,10 @@ def sample_image(seed=0):
 
 # --- encoder -------------------------------------------------------------
 
+
 def test_frame_is_start_data_lsb_first_two_stops():
     bits = tape.frame_bits(b"\x01\x80")
-    assert bits.tolist() == [0, 1, 0, 0, 0, 0, 0, 0, 0, 1, 1,
-                             0, 0, 0, 0, 0, 0, 0, 0, 1, 1, 1]
+    assert bits.tolist() == [0, 1, 0, 0, 0, 0, 0, 0, 0, 1, 1, 0, 0, 0, 0, 0, 0, 0, 0, 1, 1, 1]
 
 
 def test_pit_divisors_give_the_kcs_tones():
@@ -67,12 +68,21 @@ def test_encoder_refuses_11025_hz():
 
 # --- decoder round trips ------------------------------------------------
 
-@pytest.mark.parametrize("rate,width,waveform,stops", [
-    (48000, 2, "square", 2), (44100, 2, "sine", 2), (22050, 2, "square", 3),
-    (22050, 1, "sine", 2), (32000, 1, "square", 4)])
+
+@pytest.mark.parametrize(
+    "rate,width,waveform,stops",
+    [
+        (48000, 2, "square", 2),
+        (44100, 2, "sine", 2),
+        (22050, 2, "square", 3),
+        (22050, 1, "sine", 2),
+        (32000, 1, "square", 4),
+    ],
+)
 def test_round_trip_through_wav(tmp_path, rate, width, waveform, stops):
-    x = tape.encode_samples(PAYLOAD[:120], sample_rate=rate, waveform=waveform,
-                            stop_bits=stops, leader_s=1.0)
+    x = tape.encode_samples(
+        PAYLOAD[:120], sample_rate=rate, waveform=waveform, stop_bits=stops, leader_s=1.0
+    )
     path = tmp_path / "r.wav"
     tape.write_wav(x, path, sample_rate=rate, sample_width=width)
     assert tape.decode_wav(path) == PAYLOAD[:120]
@@ -91,11 +101,19 @@ def test_first_channel_of_stereo(tmp_path, clean_square):
     assert tape.decode_wav(tmp_path / "s.wav") == PAYLOAD
 
 
-@pytest.mark.parametrize("channel", [
-    dict(speed=1.05), dict(speed=0.95), dict(drift=(1.05, 0.95)), dict(wow=(0.05, 0.5)),
-    dict(snr_db=6.0), dict(drift=(0.95, 1.05), snr_db=6.0),
-    dict(wow=(0.05, 0.5), snr_db=6.0, lowpass_hz=6000, dc=0.1)],
-    ids=["fast5", "slow5", "drift", "wow", "snr6", "drift+snr6", "wow+snr6+lp+dc"])
+@pytest.mark.parametrize(
+    "channel",
+    [
+        dict(speed=1.05),
+        dict(speed=0.95),
+        dict(drift=(1.05, 0.95)),
+        dict(wow=(0.05, 0.5)),
+        dict(snr_db=6.0),
+        dict(drift=(0.95, 1.05), snr_db=6.0),
+        dict(wow=(0.05, 0.5), snr_db=6.0, lowpass_hz=6000, dc=0.1),
+    ],
+    ids=["fast5", "slow5", "drift", "wow", "snr6", "drift+snr6", "wow+snr6+lp+dc"],
+)
 @pytest.mark.parametrize("waveform", ["square", "sine"])
 def test_decoder_is_self_clocking(channel, waveform):
     x = tape.encode_samples(PAYLOAD, leader_s=1.0, waveform=waveform)
@@ -132,9 +150,15 @@ def foreign_kcs(data, fs, *, stop_bits=3, leader_s=1.2, continuous=True, square=
     return np.concatenate(out)
 
 
-@pytest.mark.parametrize("rate,continuous,square,polarity", [
-    (22050, True, False, 1), (44100, False, True, -1), (32000, False, False, -1),
-    (48000, True, True, 1)])
+@pytest.mark.parametrize(
+    "rate,continuous,square,polarity",
+    [
+        (22050, True, False, 1),
+        (44100, False, True, -1),
+        (32000, False, False, -1),
+        (48000, True, True, 1),
+    ],
+)
 def test_reads_other_standard_recordings(tmp_path, rate, continuous, square, polarity):
     x = polarity * 0.6 * foreign_kcs(PAYLOAD[:150], rate, continuous=continuous, square=square)
     tape.write_wav(x, tmp_path / "other.wav", sample_rate=rate, sample_width=1)
@@ -144,6 +168,7 @@ def test_reads_other_standard_recordings(tmp_path, rate, continuous, square, pol
 
 
 # --- tape faults: one error each -----------------------------------------
+
 
 def test_no_leader_silence_and_noise():
     with pytest.raises(tape.NoLeaderError, match="no carrier"):
@@ -155,7 +180,7 @@ def test_no_leader_silence_and_noise():
 def test_no_leader_when_data_starts_at_once():
     x = tape.encode_samples(PAYLOAD[:60], leader_s=1.0, trailer_s=0.0)
     with pytest.raises(tape.NoLeaderError):
-        decode_samples(x[int(0.6 * FS):], FS)  # only 0.4 s of leader left
+        decode_samples(x[int(0.6 * FS) :], FS)  # only 0.4 s of leader left
 
 
 def test_framing_error_reports_offsets(tmp_path):
@@ -163,8 +188,9 @@ def test_framing_error_reports_offsets(tmp_path):
     frame = 11
     bits[300 + 7 * frame + 9] = 0  # first stop bit of byte 7 is space
     bits[300 + 12 * frame + 10] = 0  # second stop bit of byte 12
-    tape.write_wav(tape.bits_to_samples(np.concatenate([bits, np.ones(30, np.uint8)])),
-                   tmp_path / "f.wav")
+    tape.write_wav(
+        tape.bits_to_samples(np.concatenate([bits, np.ones(30, np.uint8)])), tmp_path / "f.wav"
+    )
     with pytest.raises(tape.FramingError) as info:
         tape.decode_wav(tmp_path / "f.wav")
     assert 7 in info.value.offsets and 12 in info.value.offsets
@@ -182,7 +208,7 @@ def test_truncated_at_end_of_file(clean_square):
 def test_carrier_lost_mid_byte(clean_square):
     x = clean_square.copy()
     a = int((1.0 + 30.3 * 11 / 300) * FS)
-    x[a:a + 300] = 0.0
+    x[a : a + 300] = 0.0
     with pytest.raises(tape.TruncatedTapeError, match="carrier") as info:
         decode_samples(x, FS)
     assert info.value.offset == 30
@@ -191,14 +217,14 @@ def test_carrier_lost_mid_byte(clean_square):
 def test_carrier_lost_between_bytes_is_not_silent(clean_square):
     x = clean_square.copy()
     a = int((1.0 + 40 * 11 / 300) * FS)
-    x[a:a + int(3 * 11 / 300 * FS)] = 0.0  # three whole frames vanish
+    x[a : a + int(3 * 11 / 300 * FS)] = 0.0  # three whole frames vanish
     with pytest.raises(tape.TruncatedTapeError, match="carrier"):
         decode_samples(x, FS)
 
 
 def test_dropout_across_leader_end(clean_square):
     x = clean_square.copy()
-    x[int(0.98 * FS):int(1.04 * FS)] = 0.0  # end of leader and the first byte's start
+    x[int(0.98 * FS) : int(1.04 * FS)] = 0.0  # end of leader and the first byte's start
     with pytest.raises((tape.TruncatedTapeError, tape.NoLeaderError)):
         decode_samples(x, FS)
 
@@ -225,13 +251,21 @@ def test_unsupported_wav(tmp_path):
 
 
 def test_errors_are_value_errors():
-    for cls in (tape.NoLeaderError, tape.FramingError, tape.TruncatedTapeError,
-                tape.UnsupportedWavError, tape.NoStartFlagError, tape.WrongLengthError,
-                tape.BadDividerFlagError, tape.BadEndFlagsError):
+    for cls in (
+        tape.NoLeaderError,
+        tape.FramingError,
+        tape.TruncatedTapeError,
+        tape.UnsupportedWavError,
+        tape.NoStartFlagError,
+        tape.WrongLengthError,
+        tape.BadDividerFlagError,
+        tape.BadEndFlagsError,
+    ):
         assert issubclass(cls, tape.TapeError) and issubclass(cls, ValueError)
 
 
 # --- lab reader ----------------------------------------------------------
+
 
 def test_ram_image_to_tape_to_record_full_length(tmp_path):
     img = sample_image(1)
@@ -293,8 +327,9 @@ def test_reader_skips_to_start_flag_and_ignores_extra():
 
 # --- fuzzing: only documented errors ------------------------------------
 
-FUZZ = settings(max_examples=40, deadline=None,
-                suppress_health_check=[HealthCheck.function_scoped_fixture])
+FUZZ = settings(
+    max_examples=40, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture]
+)
 
 
 @FUZZ
@@ -308,8 +343,9 @@ def test_fuzz_parser_random_bytes(blob):
 
 
 @FUZZ
-@given(st.integers(0, 3009), st.lists(st.tuples(st.integers(0, 3009), st.integers(0, 7)),
-                                       max_size=6))
+@given(
+    st.integers(0, 3009), st.lists(st.tuples(st.integers(0, 3009), st.integers(0, 7)), max_size=6)
+)
 def test_fuzz_parser_truncation_and_bit_flips(cut, flips):
     img = bytearray(sample_image(5))
     for pos, bit in flips:
@@ -358,8 +394,10 @@ def test_fuzz_decoder_truncated_and_corrupted(small_wav_bytes, tmp_path_factory,
 
 
 @FUZZ
-@given(st.lists(st.floats(-1, 1, allow_nan=False), min_size=0, max_size=20000),
-       st.sampled_from([8000, 22050, 48000]))
+@given(
+    st.lists(st.floats(-1, 1, allow_nan=False), min_size=0, max_size=20000),
+    st.sampled_from([8000, 22050, 48000]),
+)
 def test_fuzz_decode_samples_arbitrary_audio(values, rate):
     try:
         decode_samples(np.asarray(values), rate)

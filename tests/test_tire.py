@@ -1,4 +1,5 @@
 """Tire model: eqs 3-12 ... 3-22 with the errata corrections."""
+
 import math
 
 import numpy as np
@@ -6,8 +7,8 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from masslib import tire
-from masslib.tire import FrictionCurve, lateral_force_ratio, tire_forces
+from masslib.physics import tire
+from masslib.physics.tire import FrictionCurve, lateral_force_ratio, tire_forces
 
 
 def test_lateral_curve_reaches_one_with_zero_slope_at_beta_3():
@@ -94,9 +95,14 @@ def test_braking_limit_is_mu_w_cos_alpha_and_driving_limit_mu_w():
 
 @settings(max_examples=300, deadline=None)
 @given(
-    vx=st.floats(-3000, 3000), vy=st.floats(-3000, 3000), hd=st.floats(-7, 7),
-    w=st.floats(10, 5000), mu=st.floats(0, 2), cmu=st.floats(-0.001, 0),
-    cs=st.floats(1, 1000), te=st.floats(-100, 100),
+    vx=st.floats(-3000, 3000),
+    vy=st.floats(-3000, 3000),
+    hd=st.floats(-7, 7),
+    w=st.floats(10, 5000),
+    mu=st.floats(0, 2),
+    cmu=st.floats(-0.001, 0),
+    cs=st.floats(1, 1000),
+    te=st.floats(-100, 100),
 )
 def test_resultant_never_exceeds_friction_circle(vx, vy, hd, w, mu, cmu, cs, te):
     # eq 3-18 with μ_s of eq 3-12
@@ -106,17 +112,28 @@ def test_resultant_never_exceeds_friction_circle(vx, vy, hd, w, mu, cmu, cs, te)
     assert abs(r.slip_angle_rad) <= math.pi / 2 + 1e-12
 
 
-@pytest.mark.parametrize("kw, word", [
-    (dict(normal_load_lbf=0.0), "normal_load_lbf"),
-    (dict(mu=2.5), "mu"),
-    (dict(c_mu_s_per_in=0.001), "c_mu_s_per_in"),
-    (dict(tractive_effort_pct=-150), "tractive_effort_pct"),
-    (dict(vx_in_s=float("nan")), "vx_in_s"),
-    (dict(cornering_stiffness_lbf_per_deg=-3), "cornering_stiffness_lbf_per_deg"),
-])
+@pytest.mark.parametrize(
+    "kw, word",
+    [
+        (dict(normal_load_lbf=0.0), "normal_load_lbf"),
+        (dict(mu=2.5), "mu"),
+        (dict(c_mu_s_per_in=0.001), "c_mu_s_per_in"),
+        (dict(tractive_effort_pct=-150), "tractive_effort_pct"),
+        (dict(vx_in_s=float("nan")), "vx_in_s"),
+        (dict(cornering_stiffness_lbf_per_deg=-3), "cornering_stiffness_lbf_per_deg"),
+    ],
+)
 def test_bad_input_names_parameter(kw, word):
-    args = dict(vx_in_s=100.0, vy_in_s=0.0, wheel_heading_rad=0.0, normal_load_lbf=900.0, mu=0.7,
-                c_mu_s_per_in=0.0, cornering_stiffness_lbf_per_deg=120.0, tractive_effort_pct=0.0)
+    args = dict(
+        vx_in_s=100.0,
+        vy_in_s=0.0,
+        wheel_heading_rad=0.0,
+        normal_load_lbf=900.0,
+        mu=0.7,
+        c_mu_s_per_in=0.0,
+        cornering_stiffness_lbf_per_deg=120.0,
+        tractive_effort_pct=0.0,
+    )
     args.update(kw)
     with pytest.raises(ValueError, match=word):
         tire_forces(**args)

@@ -1,18 +1,27 @@
 """TRAJECT (eq 3-8): closed forms, conservation, convergence, zones, bad input."""
+
 import math
 
 import numpy as np
 import pytest
 
 from masslib import units
-from masslib.examples import broadside
-from masslib.tire import FrictionCurve
-from masslib.trajectory import Zone, simulate
-from masslib.vehicle import Vehicle
+from masslib.cases import broadside
+from masslib.physics.tire import FrictionCurve
+from masslib.physics.trajectory import Zone, simulate
+from masslib.physics.vehicle import Vehicle
 
-CAR = Vehicle.from_mass(name="test car", mass=9.96, a_in=58.1, b_in=60.7, tread_in=60.0,
-                        front_bumper_in=97.3, rear_bumper_in=115.9, width_in=79.6,
-                        cornering_stiffness_lbf_per_deg=118.33)
+CAR = Vehicle.from_mass(
+    name="test car",
+    mass=9.96,
+    a_in=58.1,
+    b_in=60.7,
+    tread_in=60.0,
+    front_bumper_in=97.3,
+    rear_bumper_in=115.9,
+    width_in=79.6,
+    cornering_stiffness_lbf_per_deg=118.33,
+)
 
 
 def closed_form_locked_skid_ft(speed_mph, mu, c_mu):
@@ -25,16 +34,21 @@ def closed_form_locked_skid_ft(speed_mph, mu, c_mu):
     return (c * v - math.log1p(c * v)) / (mu * g * c * c) / 12.0
 
 
-@pytest.mark.parametrize("speed, mu, c_mu", [(30.0, 0.75, 0.0), (30.0, 0.75, -0.0002),
-                                             (60.0, 0.5, -0.0004), (15.0, 0.9, 0.0)])
+@pytest.mark.parametrize(
+    "speed, mu, c_mu",
+    [(30.0, 0.75, 0.0), (30.0, 0.75, -0.0002), (60.0, 0.5, -0.0004), (15.0, 0.9, 0.0)],
+)
 def test_straight_locked_skid_matches_closed_form(speed, mu, c_mu):
-    tr = simulate(CAR, speed_mph=speed, heading_deg=30.0, tractive_effort_pct=-100, mu=mu,
-                  c_mu=c_mu)
+    tr = simulate(
+        CAR, speed_mph=speed, heading_deg=30.0, tractive_effort_pct=-100, mu=mu, c_mu=c_mu
+    )
     exact = closed_form_locked_skid_ft(speed, mu, c_mu)
     assert tr.stopped
     assert tr.distance_ft == pytest.approx(exact, rel=0.005)
     # straight line along the heading
-    assert tr.rest_position_ft[1] / tr.rest_position_ft[0] == pytest.approx(math.tan(math.radians(30)))
+    assert tr.rest_position_ft[1] / tr.rest_position_ft[0] == pytest.approx(
+        math.tan(math.radians(30))
+    )
 
 
 def test_straight_locked_skid_stop_time_without_c_mu():
@@ -91,9 +105,17 @@ def test_kinetic_energy_never_rises_without_traction():
     for i in (0, 1):
         ke = case.simulate(i).kinetic_energy_ft_lbf()
         assert np.all(np.diff(ke) <= 1e-6 * ke[0])
-    spin = simulate(CAR, speed_mph=50, heading_deg=0, velocity_direction_deg=40, yaw_rate_deg_s=90,
-                    steer_deg=(10, 10, 0, 0), tractive_effort_pct=(0, 0, -50, -100), mu=0.8,
-                    c_mu=-0.0003)
+    spin = simulate(
+        CAR,
+        speed_mph=50,
+        heading_deg=0,
+        velocity_direction_deg=40,
+        yaw_rate_deg_s=90,
+        steer_deg=(10, 10, 0, 0),
+        tractive_effort_pct=(0, 0, -50, -100),
+        mu=0.8,
+        c_mu=-0.0003,
+    )
     ke = spin.kinetic_energy_ft_lbf()
     assert np.all(np.diff(ke) <= 1e-6 * ke[0])
 
@@ -113,11 +135,15 @@ def test_yaw_moment_and_force_equal_direct_sums_over_wheels():
         for i in range(4):
             hd = th + steer[i]
             fc, fl = run.wheel_fc_lbf[k, i], run.wheel_fl_lbf[k, i]
-            f = np.array([fc * math.cos(hd) - fl * math.sin(hd), fc * math.sin(hd) + fl * math.cos(hd)])
+            f = np.array(
+                [fc * math.cos(hd) - fl * math.sin(hd), fc * math.sin(hd) + fl * math.cos(hd)]
+            )
             r = rot @ pos[i]
             m_sum += r[0] * f[1] - r[1] * f[0]
             f_sum += f
-        assert car.yaw_inertia * math.radians(run.yaw_accel_deg_s2[k]) == pytest.approx(m_sum, rel=1e-9, abs=1e-6)
+        assert car.yaw_inertia * math.radians(run.yaw_accel_deg_s2[k]) == pytest.approx(
+            m_sum, rel=1e-9, abs=1e-6
+        )
         assert car.mass * 12 * run.ax_ft_s2[k] == pytest.approx(f_sum[0], rel=1e-9, abs=1e-6)
         assert car.mass * 12 * run.ay_ft_s2[k] == pytest.approx(f_sum[1], rel=1e-9, abs=1e-6)
 
@@ -140,8 +166,9 @@ def test_zone_applies_per_wheel_beyond_its_boundary():
     assert 0 < front_in < rear_in  # the front wheels cross first
     # a zone with mu but no c_mu keeps the base c_mu
     z2 = Zone(boundary_ft=((-5.0, -1.0), (-5.0, 1.0)), mu=0.8)
-    a = simulate(CAR, speed_mph=40, heading_deg=0, tractive_effort_pct=-100, mu=0.8, c_mu=-0.0003,
-                 zones=[z2])
+    a = simulate(
+        CAR, speed_mph=40, heading_deg=0, tractive_effort_pct=-100, mu=0.8, c_mu=-0.0003, zones=[z2]
+    )
     b = simulate(CAR, speed_mph=40, heading_deg=0, tractive_effort_pct=-100, mu=0.8, c_mu=-0.0003)
     assert a.distance_ft == pytest.approx(b.distance_ft, rel=1e-12)
 
@@ -159,8 +186,15 @@ def test_friction_curve_equals_linear_law():
 
 
 def test_outputs_are_in_investigator_units():
-    tr = simulate(CAR, speed_mph=30, heading_deg=45, yaw_rate_deg_s=10, x_ft=5, y_ft=-3,
-                  tractive_effort_pct=-100)
+    tr = simulate(
+        CAR,
+        speed_mph=30,
+        heading_deg=45,
+        yaw_rate_deg_s=10,
+        x_ft=5,
+        y_ft=-3,
+        tractive_effort_pct=-100,
+    )
     assert tr.speed_mph[0] == pytest.approx(30)
     assert tr.heading_deg[0] == pytest.approx(45)
     assert tr.yaw_rate_deg_s[0] == pytest.approx(10)
@@ -168,15 +202,25 @@ def test_outputs_are_in_investigator_units():
     assert tr.wheel_fc_lbf.shape == (len(tr.t_s), 4)
 
 
-@pytest.mark.parametrize("kw, word", [
-    (dict(dt_s=0.0), "dt_s"), (dict(dt_s=-0.01), "dt_s"), (dict(dt_s=0.5), "dt_s"),
-    (dict(t_end_s=-1.0), "t_end_s"), (dict(t_end_s=0.0), "t_end_s"),
-    (dict(mu=2.5), "mu"), (dict(mu=-0.1), "mu"), (dict(c_mu=0.0001), "c_mu"),
-    (dict(tractive_effort_pct=(-120, 0, 0, 0)), "tractive_effort_pct"),
-    (dict(speed_mph=float("nan")), "speed_mph"), (dict(heading_deg=float("inf")), "heading_deg"),
-    (dict(steer_deg=(0, 0, 0)), "steer_deg"), (dict(mu=(0.7, float("nan"), 0.7, 0.7)), "mu"),
-    (dict(zones=[Zone(boundary_ft=((0, 0), (0, 0)))]), "boundary_ft"),
-])
+@pytest.mark.parametrize(
+    "kw, word",
+    [
+        (dict(dt_s=0.0), "dt_s"),
+        (dict(dt_s=-0.01), "dt_s"),
+        (dict(dt_s=0.5), "dt_s"),
+        (dict(t_end_s=-1.0), "t_end_s"),
+        (dict(t_end_s=0.0), "t_end_s"),
+        (dict(mu=2.5), "mu"),
+        (dict(mu=-0.1), "mu"),
+        (dict(c_mu=0.0001), "c_mu"),
+        (dict(tractive_effort_pct=(-120, 0, 0, 0)), "tractive_effort_pct"),
+        (dict(speed_mph=float("nan")), "speed_mph"),
+        (dict(heading_deg=float("inf")), "heading_deg"),
+        (dict(steer_deg=(0, 0, 0)), "steer_deg"),
+        (dict(mu=(0.7, float("nan"), 0.7, 0.7)), "mu"),
+        (dict(zones=[Zone(boundary_ft=((0, 0), (0, 0)))]), "boundary_ft"),
+    ],
+)
 def test_bad_input_raises_value_error_naming_parameter(kw, word):
     args = dict(speed_mph=30, heading_deg=0, tractive_effort_pct=-100)
     args.update(kw)

@@ -1,9 +1,9 @@
 """Monte Carlo ranges (issue 7): reproducible with a seed, sensible, and bad input rejected."""
+
 import numpy as np
 import pytest
 
-from masslib import uncertainty as u
-from masslib.examples import broadside
+from masslib.studies import uncertainty as u
 
 
 @pytest.fixture(scope="module")
@@ -79,13 +79,16 @@ def test_skid_test_values_are_resampled(chain):
     assert set(np.round(s["mu_asphalt"], 6)) <= {0.71, 0.74, 0.78}
 
 
-@pytest.mark.parametrize("change, word", [
-    (dict(mu_asphalt=u.Uniform(-0.1, 0.8)), "negative friction"),
-    (dict(mu_grass=u.Normal(0.1, 0.1)), "negative friction"),
-    (dict(mu_grass=[0.45, -0.2, 0.5]), "negative friction"),
-    (dict(c_mu=u.Uniform(-0.0002, 0.0001)), "c_mu"),
-    (dict(weight_1_lbf=u.Uniform(0.0, 100.0)), "weight_1_lbf"),
-])
+@pytest.mark.parametrize(
+    "change, word",
+    [
+        (dict(mu_asphalt=u.Uniform(-0.1, 0.8)), "negative friction"),
+        (dict(mu_grass=u.Normal(0.1, 0.1)), "negative friction"),
+        (dict(mu_grass=[0.45, -0.2, 0.5]), "negative friction"),
+        (dict(c_mu=u.Uniform(-0.0002, 0.0001)), "c_mu"),
+        (dict(weight_1_lbf=u.Uniform(0.0, 100.0)), "weight_1_lbf"),
+    ],
+)
 def test_impossible_distributions_raise(change, word):
     d = u.broadside_inputs(**change)
     with pytest.raises(ValueError, match=word):

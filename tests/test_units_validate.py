@@ -1,4 +1,5 @@
 """The unit module and the input checks every module relies on."""
+
 import math
 
 import pytest

@@ -1,16 +1,25 @@
 """Vehicle geometry and loads: eqs 3-1 ... 3-4, 3-10, 3-11, Table 5-5."""
+
 import math
 
 import numpy as np
 import pytest
 
-from masslib.examples import REPORT, broadside
-from masslib.vehicle import Vehicle, box_yaw_inertia, load_corrected_cornering_stiffness
+from masslib.cases import REPORT, broadside
+from masslib.physics.vehicle import Vehicle, box_yaw_inertia, load_corrected_cornering_stiffness
 
 
 def chev(**kw):
-    d = dict(name="c", mass=9.96, a_in=58.1, b_in=60.7, tread_in=60.0, front_bumper_in=97.3,
-             rear_bumper_in=115.9, width_in=79.6)
+    d = dict(
+        name="c",
+        mass=9.96,
+        a_in=58.1,
+        b_in=60.7,
+        tread_in=60.0,
+        front_bumper_in=97.3,
+        rear_bumper_in=115.9,
+        width_in=79.6,
+    )
     d.update(kw)
     return Vehicle.from_mass(**d)
 
@@ -36,15 +45,25 @@ def test_cornering_stiffness_corrections_chapter_v():
     assert f == pytest.approx(0.928, abs=5e-4)
     assert c == pytest.approx(118.33, abs=0.02)  # report: .928 * 127.5 = 118.33
     # report: .931 * 144 = 134.0 (its factor is a slip: 154/165 = 0.933, see errata)
-    assert cs["ford"]["factor_printed"] * cs["ford"]["table_lbf_per_deg"] == pytest.approx(134.0, abs=0.1)
+    assert cs["ford"]["factor_printed"] * cs["ford"]["table_lbf_per_deg"] == pytest.approx(
+        134.0, abs=0.1
+    )
     f2, c2 = load_corrected_cornering_stiffness(144.0, 165.0, 154.0)
     assert f2 == pytest.approx(0.933, abs=5e-4)
     assert broadside().ford.cornering_stiffness_lbf_per_deg == (134.0,) * 4
 
 
 def test_weight_constructor_divides_by_386_4():
-    v = Vehicle.from_weight(name="w", weight_lbf=3864.0, a_in=50, b_in=60, tread_in=60,
-                            front_bumper_in=90, rear_bumper_in=100, width_in=70)
+    v = Vehicle.from_weight(
+        name="w",
+        weight_lbf=3864.0,
+        a_in=50,
+        b_in=60,
+        tread_in=60,
+        front_bumper_in=90,
+        rear_bumper_in=100,
+        width_in=70,
+    )
     assert v.mass == pytest.approx(10.0)
     assert v.yaw_inertia == pytest.approx(box_yaw_inertia(10.0, 190.0, 70.0))
     assert "estimated" in v.yaw_inertia_source
@@ -74,13 +93,20 @@ def test_outline_has_vehicle_dimensions():
     assert np.hypot(*(o[0] - o[1])) == pytest.approx(v.width_in / 12)
 
 
-@pytest.mark.parametrize("kw, word", [
-    (dict(mass=0.0), "mass"), (dict(mass=-3.0), "mass"), (dict(tread_in=0.0), "tread_in"),
-    (dict(a_in=float("inf")), "a_in"), (dict(b_in=float("nan")), "b_in"),
-    (dict(yaw_inertia=-1.0), "yaw_inertia"), (dict(yaw_inertia=0.0), "yaw_inertia"),
-    (dict(cornering_stiffness_lbf_per_deg=(100, 100, 0, 100)), "cornering_stiffness"),
-    (dict(rear_steer_deg=60), "rear_steer_deg"),
-])
+@pytest.mark.parametrize(
+    "kw, word",
+    [
+        (dict(mass=0.0), "mass"),
+        (dict(mass=-3.0), "mass"),
+        (dict(tread_in=0.0), "tread_in"),
+        (dict(a_in=float("inf")), "a_in"),
+        (dict(b_in=float("nan")), "b_in"),
+        (dict(yaw_inertia=-1.0), "yaw_inertia"),
+        (dict(yaw_inertia=0.0), "yaw_inertia"),
+        (dict(cornering_stiffness_lbf_per_deg=(100, 100, 0, 100)), "cornering_stiffness"),
+        (dict(rear_steer_deg=60), "rear_steer_deg"),
+    ],
+)
 def test_bad_vehicle_data_is_rejected_with_name_and_unit(kw, word):
     with pytest.raises(ValueError, match=word) as e:
         chev(**kw)

@@ -3,21 +3,20 @@
 Behaviour from chapter V ("Data File Management") with the course-defined
 details of shared/notes/devices.md §2.5.
 """
-import os
+
 import signal
 import subprocess
 import sys
 import textwrap
-import time
-from pathlib import Path
 
 import pytest
-from hypothesis import HealthCheck, given, settings, strategies as st
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
 
-from masslib.devices.tablet_controller import COMMANDS
+from masslib.devices.workstation.tablet_controller import COMMANDS
 from masslib.workstation import MassOS, Workstation
 from masslib.workstation.host import REJECT_PREFIXES
-from masslib.workstation.library import FileLibrary, index_line
+from masslib.workstation.library import index_line
 
 
 def minimal(os_, n=1, save=True):
@@ -45,11 +44,11 @@ def test_save_over_needs_two_in_a_row(tmp_path):
     os_ = MassOS(tmp_path)
     minimal(os_)
     before = os_.library.read_bytes(1)
-    os_.command(0x34, 20)                      # edit: scale 20 ft/in
+    os_.command(0x34, 20)  # edit: scale 20 ft/in
     r1 = os_.save(1)
     assert r1.message == "REPEAT TO CONFIRM" and os_.library.read_bytes(1) == before
     assert os_.gdu.console[-1] == "REPEAT TO CONFIRM"
-    os_.command(0x32, 2)                       # any other packet disarms
+    os_.command(0x32, 2)  # any other packet disarms
     os_.save(1)
     assert os_.library.read_bytes(1) == before
     assert os_.save(1).message == "FILE 001 SAVED"
@@ -103,14 +102,17 @@ def test_library_lines_and_paging(tmp_path):
     assert os_.gdu.console[-1] == "END OF LIBRARY"
     os_.display_library()
     assert os_.terminate().message == "LIBRARY LISTING ENDED"
-    assert index_line({"file": 1, "data": True, "pre": "none", "post": "current",
-                       "crash": "stale"}) == "001 DATA PRE:-  POST:OK CR:OLD"
+    assert (
+        index_line({"file": 1, "data": True, "pre": "none", "post": "current", "crash": "stale"})
+        == "001 DATA PRE:-  POST:OK CR:OLD"
+    )
 
 
 def test_outputs_go_stale_after_save_over(tmp_path):
     os_ = MassOS(tmp_path)
     minimal(os_)
     from masslib.workstation.library import content_hash
+
     os_.library.write_json(1, "post", {"data_hash": content_hash(os_.library.read_bytes(1))})
     assert os_.library.status(1)["post"] == "current"
     os_.command(0x34, 12)
@@ -119,16 +121,19 @@ def test_outputs_go_stale_after_save_over(tmp_path):
     assert os_.library.status(1)["post"] == "stale"
 
 
-@pytest.mark.parametrize("packet,prefix", [
-    (b"\x05", "UNKNOWN COMMAND BYTE"),
-    (b"\x28\x01", "BAD PACKET LENGTH"),
-    (b"\x32\x03\x00", "OUT OF RANGE"),            # Table 5-1: 1..2 vehicles
-    (b"\x35\x17", "OUT OF RANGE"),                # A = 23 in > 22
-    (b"\x28\x03\x45\x02", "VEHICLE BYTE"),
-    (b"\x09\x01\x03" + b"\x4b\x00" * 4, "ZONE BYTE"),
-    (b"\x1f\x01\x00\x00\x00\x00", "IMPACT POINT"),  # position before the impact point
-    (b"\x1c\x01\xb8\x01", "SELECT PRE/POST"),       # area data before the data mode
-])
+@pytest.mark.parametrize(
+    "packet,prefix",
+    [
+        (b"\x05", "UNKNOWN COMMAND BYTE"),
+        (b"\x28\x01", "BAD PACKET LENGTH"),
+        (b"\x32\x03\x00", "OUT OF RANGE"),  # Table 5-1: 1..2 vehicles
+        (b"\x35\x17", "OUT OF RANGE"),  # A = 23 in > 22
+        (b"\x28\x03\x45\x02", "VEHICLE BYTE"),
+        (b"\x09\x01\x03" + b"\x4b\x00" * 4, "ZONE BYTE"),
+        (b"\x1f\x01\x00\x00\x00\x00", "IMPACT POINT"),  # position before the impact point
+        (b"\x1c\x01\xb8\x01", "SELECT PRE/POST"),  # area data before the data mode
+    ],
+)
 def test_bad_packets_long_beep_and_no_change(tmp_path, packet, prefix):
     os_ = MassOS(tmp_path)
     minimal(os_)
@@ -164,7 +169,7 @@ def test_execute_needs_a_saved_file(tmp_path):
 def test_execute_reports_missing_data_and_loses_unsaved_edits(tmp_path):
     os_ = MassOS(tmp_path)
     minimal(os_)
-    os_.command(0x34, 50)                      # unsaved edit
+    os_.command(0x34, 50)  # unsaved edit
     r = os_.execute_post_crash()
     assert not r.ok and r.message.startswith("MISSING") and long_beeps(os_) == 1
     assert not os_.library.exists(1, "post")
@@ -207,11 +212,12 @@ def test_killed_save_leaves_old_file_intact(tmp_path):
     os_ = MassOS(tmp_path)
     minimal(os_)
     before = os_.library.read_bytes(1)
-    proc = subprocess.Popen([sys.executable, "-c", KILLED_SAVER, str(tmp_path)],
-                            stdout=subprocess.PIPE, text=True)
+    proc = subprocess.Popen(
+        [sys.executable, "-c", KILLED_SAVER, str(tmp_path)], stdout=subprocess.PIPE, text=True
+    )
     try:
         assert proc.stdout.readline().strip() == "HALF"
-        assert list(tmp_path.glob(".tmp-*.part"))          # the half-written temporary
+        assert list(tmp_path.glob(".tmp-*.part"))  # the half-written temporary
         proc.send_signal(signal.SIGKILL)
         proc.wait(10)
     finally:
@@ -226,10 +232,13 @@ def test_killed_save_leaves_old_file_intact(tmp_path):
 # ---------------------------------------------------------------- fuzzing
 def valid_packets():
     """Well-formed packets of every command (random values, any range)."""
+
     def build(code):
         spec = COMMANDS[code]
         return st.binary(min_size=spec.payload_len, max_size=spec.payload_len).map(
-            lambda p: bytes([code]) + p)
+            lambda p: bytes([code]) + p
+        )
+
     return st.sampled_from(sorted(COMMANDS)).flatmap(build)
 
 
@@ -253,21 +262,28 @@ def documented(r):
     return r.ok or r.message.startswith(REJECT_PREFIXES)
 
 
-@settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@settings(
+    max_examples=60, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture]
+)
 @given(data=st.data())
 def test_fuzzed_streams_only_documented_responses(tmp_path_factory, data):
     lib = tmp_path_factory.mktemp("fuzz")
     os_ = MassOS(lib)
     minimal(os_)
     disk = os_.library.read_bytes(1)
-    stream = data.draw(st.one_of(
-        st.binary(max_size=60),
-        st.lists(valid_packets(), max_size=8).map(lambda ps: (ps, data)).map(lambda a: mutate(*a)),
-    ))
+    stream = data.draw(
+        st.one_of(
+            st.binary(max_size=60),
+            st.lists(valid_packets(), max_size=8)
+            .map(lambda ps: (ps, data))
+            .map(lambda a: mutate(*a)),
+        )
+    )
     responses = os_.receive_bytes(stream) + os_.flush()
     assert all(documented(r) for r in responses)
-    changed_by_user = any(r.ok and ("SAVED" in r.message or "DELETED" in r.message)
-                          for r in responses)
+    changed_by_user = any(
+        r.ok and ("SAVED" in r.message or "DELETED" in r.message) for r in responses
+    )
     if not changed_by_user:
         assert os_.library.read_bytes(1) == disk
     for r in responses:
@@ -275,11 +291,27 @@ def test_fuzzed_streams_only_documented_responses(tmp_path_factory, data):
             assert any(b.kind == "long" for b in os_.beeps)
 
 
-@settings(max_examples=40, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
-@given(st.lists(st.one_of(
-    st.sampled_from([c for row in __import__("masslib.devices.tablet", fromlist=["x"]).MENU_ROWS
-                     for c in row if c not in (0x41, 0x42)]).map(lambda c: ("cell", c)),
-    st.tuples(st.floats(0, 22), st.floats(0, 22)).map(lambda p: ("pt", p))), max_size=40))
+@settings(
+    max_examples=40, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture]
+)
+@given(
+    st.lists(
+        st.one_of(
+            st.sampled_from(
+                [
+                    c
+                    for row in __import__(
+                        "masslib.devices.workstation.tablet", fromlist=["x"]
+                    ).MENU_ROWS
+                    for c in row
+                    if c not in (0x41, 0x42)
+                ]
+            ).map(lambda c: ("cell", c)),
+            st.tuples(st.floats(0, 22), st.floats(0, 22)).map(lambda p: ("pt", p)),
+        ),
+        max_size=40,
+    )
+)
 def test_random_picks_through_the_whole_workstation(tmp_path_factory, seq):
     ws = Workstation(tmp_path_factory.mktemp("ws"))
     minimal(ws.os)

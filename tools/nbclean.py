@@ -2,6 +2,7 @@
 
 Usage: python tools/nbclean.py course/lessons/*.ipynb
 """
+
 import sys
 
 import nbformat

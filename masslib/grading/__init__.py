@@ -17,6 +17,7 @@ exercise), ``checks`` (self-check), ``notebook`` (cell roles and hashes),
 ``hidden`` (pytest plugin for hidden tests), ``grader`` (gradebook and
 feedback), ``bundle`` (student zip).
 """
-from .checks import check, evaluate
+
+from masslib.grading.checks import check, evaluate
 
 __all__ = ["check", "evaluate"]

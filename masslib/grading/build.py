@@ -10,6 +10,7 @@ so "regenerate and compare" detects drift.
 ``python -m masslib.grading build [--check]`` rewrites (or only compares) the
 files.
 """
+
 from __future__ import annotations
 
 import copy
@@ -20,24 +21,28 @@ from pathlib import Path
 
 import nbformat
 
-from . import notebook
+from masslib.grading import notebook
 
 # Built by concatenation so that this module's own text never contains a
 # marker (the bundle check looks for them).
 BEGIN = "### BEGIN " + "SOLUTION"
 END = "### END " + "SOLUTION"
-_REGION = re.compile(r"^([ \t]*)" + re.escape(BEGIN) + r"[^\n]*\n.*?^[ \t]*" + re.escape(END)
-                     + r"[^\n]*(\n|$)", re.S | re.M)
+_REGION = re.compile(
+    r"^([ \t]*)" + re.escape(BEGIN) + r"[^\n]*\n.*?^[ \t]*" + re.escape(END) + r"[^\n]*(\n|$)",
+    re.S | re.M,
+)
 CODE_STUB = "# YOUR CODE HERE\nraise NotImplementedError()"
 TEXT_STUB = "YOUR ANSWER HERE"
 
 
 def strip_solutions(source: str, cell_type: str = "code") -> str:
     """Replace every solution region of a cell's source by the stub."""
+
     def repl(m):
         indent = m.group(1)
         stub = CODE_STUB if cell_type == "code" else TEXT_STUB
         return "".join(f"{indent}{ln}\n" for ln in stub.split("\n"))
+
     out = _REGION.sub(repl, source)
     if BEGIN in out or END in out:
         raise ValueError("unbalanced solution markers in a cell")

@@ -11,15 +11,18 @@ in a notebook, the text of any solution region, and the distinctive lines of
 the hidden tests.  A leak stops the build.  The zip is reproducible: sorted names and
 a fixed timestamp.
 """
+
 from __future__ import annotations
+
+import ast
 
 import os
 import tempfile
 import zipfile
 from pathlib import Path
 
-from . import build, notebook
-from .runner import ROOT
+from masslib.grading import build, notebook
+from masslib.grading.runner import ROOT
 
 INCLUDE_DIRS = ("course", "exercises", "masslib")
 INCLUDE_FILES = ("pyproject.toml", "README.md")
@@ -51,11 +54,35 @@ def secrets(solutions_dir=None) -> list:
         for cell in notebook.read(path).cells:
             found += [r for r in build.solution_regions(cell.source) if r.strip()]
     for path in sorted((solutions_dir / "tests").glob("test_*.py")):
-        for line in path.read_text(encoding="utf-8").splitlines():
-            s = line.strip()
-            if s.startswith(("def test_", "expect_", "PROBES", "cases =", "EXERCISE =")):
-                found.append(s)
+        found += _hidden_statements(path.read_text(encoding="utf-8"))
     return sorted(set(found))
+
+
+_HIDDEN_PREFIXES = ("def test_", "expect_", "PROBES", "cases =", "EXERCISE =")
+
+
+def _flat(text: str) -> str:
+    """White space folded, so a secret is found however a formatter wrapped it."""
+    return " ".join(text.split())
+
+
+def _hidden_statements(source: str) -> list:
+    """The telling statements of a hidden-test file, each on one line.
+
+    Function headers, ``expect_*`` calls and the ``PROBES``/``cases``/
+    ``EXERCISE`` tables, whole (not the physical first line, which after
+    formatting may be a bare ``expect_part(``).
+    """
+    out = []
+    tree = ast.parse(source)
+    for node in ast.walk(tree):
+        if isinstance(node, ast.FunctionDef) and node.name.startswith("test_"):
+            out.append(f"def {node.name}(")
+        elif isinstance(node, (ast.Expr, ast.Assign)):
+            seg = ast.get_source_segment(source, node)
+            if seg and _flat(seg).startswith(_HIDDEN_PREFIXES):
+                out.append(_flat(seg))
+    return out
 
 
 def find_leaks(files: dict, solutions_dir=None) -> list:
@@ -63,7 +90,8 @@ def find_leaks(files: dict, solutions_dir=None) -> list:
     leaks = []
     needles = secrets(solutions_dir)
     for name, data in sorted(files.items()):
-        text = data.decode("utf-8", "replace")
+        raw = data.decode("utf-8", "replace")
+        text = raw + "\n" + _flat(raw)
         # a notebook with a marker still holds an instructor region; elsewhere (docs) the
         # marker names are only mentioned
         markers = [build.BEGIN, build.END] if name.endswith(".ipynb") else []
@@ -80,8 +108,10 @@ def write_bundle(out, root=ROOT) -> list:
     files = {n: (root / n).read_bytes() for n in names}
     leaks = find_leaks(files, root / "solutions")
     if leaks:
-        raise RuntimeError("refusing to write the student bundle; instructor material found: "
-                           + "; ".join(f"{n}: {s!r}" for n, s in leaks[:10]))
+        raise RuntimeError(
+            "refusing to write the student bundle; instructor material found: "
+            + "; ".join(f"{n}: {s!r}" for n, s in leaks[:10])
+        )
     out = Path(out)
     out.parent.mkdir(parents=True, exist_ok=True)
     fd, tmp = tempfile.mkstemp(dir=out.parent, prefix=".tmp-", suffix=".zip")

@@ -5,10 +5,11 @@ grader's hidden tests and prints one line: correct, wrong with a hint, or
 wrong type/form.  It never prints the expected value.  It needs nothing but
 ``masslib``: the expected value is derived from the library each time.
 """
+
 from __future__ import annotations
 
-from . import keys
-from .spec import Verdict, judge
+from masslib.grading import keys
+from masslib.grading.spec import Verdict, judge
 
 
 def evaluate(part_id: str, answer) -> Verdict:
@@ -22,14 +23,18 @@ def evaluate(part_id: str, answer) -> Verdict:
             ex = keys.exercise(part_id)
             if len(ex.parts) != 1:
                 ids = ", ".join(p.id for p in ex.parts)
-                return Verdict(part_id, "type",
-                               f"{part_id} has several parts; check each one: {ids}")
+                return Verdict(
+                    part_id, "type", f"{part_id} has several parts; check each one: {ids}"
+                )
             part = ex.parts[0]
         else:
             ex, part = keys.find_part(part_id)
     except (KeyError, TypeError):
-        return Verdict(str(part_id), "type", f"unknown check id {part_id!r}; "
-                       "copy the id from the check cell below the question")
+        return Verdict(
+            str(part_id),
+            "type",
+            f"unknown check id {part_id!r}; copy the id from the check cell below the question",
+        )
     return judge(part, ex.data, answer)
 
 

@@ -19,6 +19,7 @@ in the grading process.  The parent has already set the resource limits
 
 Messages are JSON lines on the protocol pipe.
 """
+
 from __future__ import annotations
 
 import builtins
@@ -31,9 +32,20 @@ import signal
 import sys
 import traceback
 
-PRELOAD = ("masslib", "masslib.units", "masslib.validate", "masslib.tire", "masslib.vehicle",
-           "masslib.trajectory", "masslib.impact", "masslib.handcalc", "masslib.grading",
-           "masslib.grading.checks", "masslib.grading.spec", "masslib.grading.keys")
+PRELOAD = (
+    "masslib",
+    "masslib.units",
+    "masslib.validate",
+    "masslib.physics.tire",
+    "masslib.physics.vehicle",
+    "masslib.physics.trajectory",
+    "masslib.physics.impact",
+    "masslib.physics.handcalc",
+    "masslib.grading",
+    "masslib.grading.checks",
+    "masslib.grading.spec",
+    "masslib.grading.keys",
+)
 _ADDRESS = re.compile(r"0x[0-9a-fA-F]{6,}")  # object addresses change from run to run
 _IMPORT_RE = re.compile(r"\b(masslib(?:\.[A-Za-z_][A-Za-z0-9_]*)*)")
 
@@ -67,19 +79,29 @@ def _no_network(*_a, **_k):
 
 def block_network():
     """Replace the socket entry points with functions that raise PermissionError."""
-    import socket
     import _socket
+    import socket
 
     class _BlockedSocket:
         def __init__(self, *a, **k):
             _no_network()
 
     for mod in (socket, _socket):
-        for name in ("socket", "SocketType", "create_connection", "create_server",
-                     "getaddrinfo", "gethostbyname", "gethostbyname_ex", "socketpair",
-                     "fromfd"):
+        for name in (
+            "socket",
+            "SocketType",
+            "create_connection",
+            "create_server",
+            "getaddrinfo",
+            "gethostbyname",
+            "gethostbyname_ex",
+            "socketpair",
+            "fromfd",
+        ):
             if hasattr(mod, name):
-                setattr(mod, name, _BlockedSocket if name in ("socket", "SocketType") else _no_network)
+                setattr(
+                    mod, name, _BlockedSocket if name in ("socket", "SocketType") else _no_network
+                )
 
 
 def _snapshot():
@@ -185,6 +207,7 @@ class Session:
             except Exception:
                 pass
         import masslib.grading as grading
+
         for ex_id in sorted(job["exercises"]):
             try:
                 grading.keys.exercise(ex_id)  # the keys its check() calls will use
@@ -214,12 +237,21 @@ class Session:
                 try:
                     out.append({"value": to_plain(_with_timer(self.limit_s, f, *args))})
                 except BaseException as exc:  # noqa: BLE001 - report, never crash
-                    out.append({"error": describe_error(exc, 0, "<probe>", self.limit_s,
-                                                        self.mem_mb)
-                                .replace("cell 0", f"calling {fname}()")})
+                    out.append(
+                        {
+                            "error": describe_error(
+                                exc, 0, "<probe>", self.limit_s, self.mem_mb
+                            ).replace("cell 0", f"calling {fname}()")
+                        }
+                    )
             probes[fname] = {"calls": out}
-        self.chan.send(type="answers", exercise=ex_id, answers=answers, probes=probes,
-                       tamper=_tampered(self.snap, ns, self.genuine_check))
+        self.chan.send(
+            type="answers",
+            exercise=ex_id,
+            answers=answers,
+            probes=probes,
+            tamper=_tampered(self.snap, ns, self.genuine_check),
+        )
 
     def done(self):
         for ex_id in self.last.get(-1, []):
@@ -258,7 +290,8 @@ def main():
     job = json.loads(sys.stdin.read())
     sys.stdin = io.StringIO("")
     if job.get("engine") == "kernel":
-        from .kernel_engine import run_in_kernel
+        from masslib.grading.kernel_engine import run_in_kernel
+
         run_in_kernel(job, chan)
     else:
         block_network()

@@ -6,6 +6,7 @@ broke: a timeout, an edited graded cell, …).  Never the test code, its
 inputs or an expected value.  Deterministic text (no timestamps), so a
 re-run writes identical files.
 """
+
 from __future__ import annotations
 
 import os

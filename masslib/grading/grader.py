@@ -24,6 +24,7 @@ Pipeline
 4. write the gradebook (sorted, no timestamps: re-runs are identical) and
    the feedback files.
 """
+
 from __future__ import annotations
 
 import ast
@@ -39,9 +40,9 @@ from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from . import feedback, keys, notebook
-from .hidden import ANSWERS_ENV, RESULTS_ENV
-from .runner import ROOT, run_job
+from masslib.grading import feedback, keys, notebook
+from masslib.grading.hidden import ANSWERS_ENV, RESULTS_ENV
+from masslib.grading.runner import ROOT, run_job
 
 DEFAULT_SOLUTIONS = ROOT / "solutions"
 _EX_RE = re.compile(r"(ex\d\d)")
@@ -53,10 +54,10 @@ class Reference:
 
     id: str
     slug: str
-    locked: dict          # grade_id -> source hash
-    solutions: list       # grade_ids of solution cells
+    locked: dict  # grade_id -> source hash
+    solutions: list  # grade_ids of solution cells
     tests_path: Path
-    tests: list           # [(name, description, points)] in file order
+    tests: list  # [(name, description, points)] in file order
     probes: dict
     vars: list
 
@@ -73,8 +74,11 @@ def _parse_tests(path: Path):
         if isinstance(node, ast.FunctionDef) and node.name.startswith("test_"):
             pts = 1
             for dec in node.decorator_list:
-                if (isinstance(dec, ast.Call) and getattr(dec.func, "id", "") == "points"
-                        and dec.args):
+                if (
+                    isinstance(dec, ast.Call)
+                    and getattr(dec.func, "id", "") == "points"
+                    and dec.args
+                ):
                     pts = ast.literal_eval(dec.args[0])
             doc = (ast.get_docstring(node) or node.name).strip().splitlines()[0]
             tests.append((node.name, doc, pts))
@@ -100,9 +104,15 @@ def load_references(solutions_dir=DEFAULT_SOLUTIONS) -> dict:
         tests, probes, extra = _parse_tests(tests_path)
         ex = keys.exercise(ex_id)
         refs[ex_id] = Reference(
-            id=ex_id, slug=path.stem, locked=notebook.locked_cells(nb, ex_id),
-            solutions=notebook.solution_cells(nb, ex_id), tests_path=tests_path, tests=tests,
-            probes=probes, vars=sorted({p.var for p in ex.parts} | set(extra)))
+            id=ex_id,
+            slug=path.stem,
+            locked=notebook.locked_cells(nb, ex_id),
+            solutions=notebook.solution_cells(nb, ex_id),
+            tests_path=tests_path,
+            tests=tests,
+            probes=probes,
+            vars=sorted({p.var for p in ex.parts} | set(extra)),
+        )
     return refs
 
 
@@ -146,9 +156,9 @@ class Notebook:
     student: str
     path: Path
     exercises: list
-    problems: dict = field(default_factory=dict)   # exercise -> fatal reason
-    cells: list = field(default_factory=list)       # code cells for the child
-    owner: dict = field(default_factory=dict)       # job cell index -> (exercise, role, gid)
+    problems: dict = field(default_factory=dict)  # exercise -> fatal reason
+    cells: list = field(default_factory=list)  # code cells for the child
+    owner: dict = field(default_factory=dict)  # job cell index -> (exercise, role, gid)
     unreadable: str | None = None
 
 
@@ -158,8 +168,14 @@ def inspect(student: str, path: Path, refs: dict) -> Notebook:
         nb = notebook.read(path)
     except Exception as exc:  # noqa: BLE001 - any unreadable file scores zero
         exs = [e for e in _EX_RE.findall(path.name) if e in refs][:1]
-        return Notebook(student, path, exs, unreadable=(
-            f"unreadable notebook: {path.name} is not valid notebook JSON ({type(exc).__name__})"))
+        return Notebook(
+            student,
+            path,
+            exs,
+            unreadable=(
+                f"unreadable notebook: {path.name} is not valid notebook JSON ({type(exc).__name__})"
+            ),
+        )
     exs = [e for e in notebook.exercises_in(nb) if e in refs]
     if not exs:
         exs = [e for e in _EX_RE.findall(path.name) if e in refs][:1]
@@ -173,22 +189,29 @@ def inspect(student: str, path: Path, refs: dict) -> Notebook:
             cell = by_id.get(gid)
             if cell is None:
                 book.problems.setdefault(
-                    ex_id, f"graded cell deleted: the locked cell '{gid}' is missing")
+                    ex_id, f"graded cell deleted: the locked cell '{gid}' is missing"
+                )
             elif notebook.source_hash(cell.source) != want:
                 book.problems.setdefault(
-                    ex_id, f"graded cell edited: the locked cell '{gid}' was changed")
+                    ex_id, f"graded cell edited: the locked cell '{gid}' was changed"
+                )
         for gid in ref.solutions:
             if gid not in by_id:
                 book.problems.setdefault(
-                    ex_id, f"graded cell deleted: the answer cell '{gid}' is missing")
+                    ex_id, f"graded cell deleted: the answer cell '{gid}' is missing"
+                )
     for n, cell in enumerate(nb.cells, start=1):
         if cell.cell_type != "code":
             continue
         meta = notebook.info(cell)
-        book.owner[len(book.cells)] = (meta.get("exercise"), meta.get("role"),
-                                       notebook.grade_id(cell))
-        book.cells.append({"n": n, "source": notebook.strip_magics(cell.source),
-                           "raw": cell.source})
+        book.owner[len(book.cells)] = (
+            meta.get("exercise"),
+            meta.get("role"),
+            notebook.grade_id(cell),
+        )
+        book.cells.append(
+            {"n": n, "source": notebook.strip_magics(cell.source), "raw": cell.source}
+        )
     return book
 
 
@@ -197,10 +220,13 @@ def _job(book: Notebook, refs: dict, cell_timeout: float, engine: str = "exec") 
     for ex_id in book.exercises:
         idx = [i for i, (e, _, _) in book.owner.items() if e == ex_id]
         ref = refs[ex_id]
-        exercises[ex_id] = {"vars": ref.vars, "probes": ref.probes,
-                            "last": max(idx) if idx else -1}
-    return {"cells": book.cells, "exercises": exercises, "cell_timeout": cell_timeout,
-            "engine": engine}
+        exercises[ex_id] = {"vars": ref.vars, "probes": ref.probes, "last": max(idx) if idx else -1}
+    return {
+        "cells": book.cells,
+        "exercises": exercises,
+        "cell_timeout": cell_timeout,
+        "engine": engine,
+    }
 
 
 def _records(book: Notebook, run, refs: dict) -> dict:
@@ -223,12 +249,22 @@ def _records(book: Notebook, run, refs: dict) -> dict:
     out = {}
     for ex_id in book.exercises:
         ref = refs[ex_id]
-        rec = {"student": book.student, "exercise": ex_id, "file": book.path.name,
-               "answers": {}, "missing": {}, "probes": {}, "fatal": None, "cell_errors": []}
+        rec = {
+            "student": book.student,
+            "exercise": ex_id,
+            "file": book.path.name,
+            "answers": {},
+            "missing": {},
+            "probes": {},
+            "fatal": None,
+            "cell_errors": [],
+        }
         own = [i for i, (e, _, _) in book.owner.items() if e == ex_id]
-        rec["cell_errors"] = [errors[i] for i in sorted(errors)
-                              if (i in own and book.owner[i][1] != "check")
-                              or book.owner[i][0] is None]
+        rec["cell_errors"] = [
+            errors[i]
+            for i in sorted(errors)
+            if (i in own and book.owner[i][1] != "check") or book.owner[i][0] is None
+        ]
         if book.unreadable:
             rec["fatal"] = book.unreadable
         elif ex_id in book.problems:
@@ -252,8 +288,9 @@ def _records(book: Notebook, run, refs: dict) -> dict:
                 if var in rec["answers"]:
                     continue
                 cause = by_gid.get(part_of.get(var)) or (sol_errors or [None])[0]
-                rec["missing"][var] = (f"missing answer: `{var}` is not defined"
-                                       + (f" ({cause})" if cause else ""))
+                rec["missing"][var] = f"missing answer: `{var}` is not defined" + (
+                    f" ({cause})" if cause else ""
+                )
         out[ex_id] = rec
     return out
 
@@ -270,16 +307,37 @@ def _run_hidden(records: list, refs: dict) -> list:
         if not files:
             return []
         env = {k: v for k, v in os.environ.items() if k not in ("PYTEST_ADDOPTS", "PYTEST_PLUGINS")}
-        env.update({ANSWERS_ENV: str(ans), RESULTS_ENV: str(res),
-                    "PYTEST_DISABLE_PLUGIN_AUTOLOAD": "1",
-                    "PYTHONPATH": str(ROOT) + os.pathsep + os.environ.get("PYTHONPATH", "")})
-        cmd = [sys.executable, "-m", "pytest", "-q", "--tb=no", "-p", "no:cacheprovider",
-               "-p", "masslib.grading.hidden", "-c", str(Path(tmp, "pytest.ini")),
-               "--rootdir", tmp, "--import-mode=importlib", *files]
+        env.update(
+            {
+                ANSWERS_ENV: str(ans),
+                RESULTS_ENV: str(res),
+                "PYTEST_DISABLE_PLUGIN_AUTOLOAD": "1",
+                "PYTHONPATH": str(ROOT) + os.pathsep + os.environ.get("PYTHONPATH", ""),
+            }
+        )
+        cmd = [
+            sys.executable,
+            "-m",
+            "pytest",
+            "-q",
+            "--tb=no",
+            "-p",
+            "no:cacheprovider",
+            "-p",
+            "masslib.grading.hidden",
+            "-c",
+            str(Path(tmp, "pytest.ini")),
+            "--rootdir",
+            tmp,
+            "--import-mode=importlib",
+            *files,
+        ]
         proc = subprocess.run(cmd, cwd=tmp, env=env, capture_output=True, text=True)
         if proc.returncode not in (0, 1) or not res.exists():
-            raise RuntimeError("hidden tests could not run (exit status "
-                               f"{proc.returncode}):\n{proc.stdout[-3000:]}\n{proc.stderr[-3000:]}")
+            raise RuntimeError(
+                "hidden tests could not run (exit status "
+                f"{proc.returncode}):\n{proc.stdout[-3000:]}\n{proc.stderr[-3000:]}"
+            )
         return json.loads(res.read_text(encoding="utf-8"))
 
 
@@ -287,18 +345,21 @@ def _run_hidden(records: list, refs: dict) -> list:
 class Gradebook:
     """Result of a grading run."""
 
-    exercises: list            # ordered Reference list
+    exercises: list  # ordered Reference list
     students: list
-    points: dict               # (student, exercise) -> points
-    details: dict              # (student, exercise) -> {"record":…, "tests":[…]}
-    wall_s: dict               # notebook path -> seconds (for the benchmark)
+    points: dict  # (student, exercise) -> points
+    details: dict  # (student, exercise) -> {"record":…, "tests":[…]}
+    wall_s: dict  # notebook path -> seconds (for the benchmark)
 
     def csv_text(self) -> str:
         buf = io.StringIO()
         w = csv.writer(buf, lineterminator="\n")
         w.writerow(["student"] + [r.slug for r in self.exercises] + ["total"])
-        w.writerow(["(max)"] + [r.max_points for r in self.exercises]
-                   + [sum(r.max_points for r in self.exercises)])
+        w.writerow(
+            ["(max)"]
+            + [r.max_points for r in self.exercises]
+            + [sum(r.max_points for r in self.exercises)]
+        )
         for s in self.students:
             pts = [self.points.get((s, r.id), 0) for r in self.exercises]
             w.writerow([s] + pts + [sum(pts)])
@@ -310,9 +371,17 @@ class Gradebook:
 DEFAULT_MEM_MB = {"exec": 1024, "kernel": 2048}
 
 
-def grade(submissions_dir, *, solutions_dir=DEFAULT_SOLUTIONS, timeout_s: float = 60.0,
-          cell_timeout_s: float = 10.0, mem_mb: int | None = None, workers: int = 2,
-          guard_dirs=None, engine: str = "exec") -> Gradebook:
+def grade(
+    submissions_dir,
+    *,
+    solutions_dir=DEFAULT_SOLUTIONS,
+    timeout_s: float = 60.0,
+    cell_timeout_s: float = 10.0,
+    mem_mb: int | None = None,
+    workers: int = 2,
+    guard_dirs=None,
+    engine: str = "exec",
+) -> Gradebook:
     """Grade every notebook in ``submissions_dir``; see the module docstring.
 
     ``guard_dirs`` (default: the masslib package and ``solutions_dir``) are
@@ -336,8 +405,7 @@ def grade(submissions_dir, *, solutions_dir=DEFAULT_SOLUTIONS, timeout_s: float 
     def execute(book):
         if book.unreadable or not book.exercises or all(e in book.problems for e in book.exercises):
             return None
-        run = run_job(_job(book, refs, cell_timeout_s, engine), timeout_s=timeout_s,
-                      mem_mb=mem_mb)
+        run = run_job(_job(book, refs, cell_timeout_s, engine), timeout_s=timeout_s, mem_mb=mem_mb)
         if not suspects:
             now = fingerprint(guarded)
             if now != before:
@@ -352,7 +420,8 @@ def grade(submissions_dir, *, solutions_dir=DEFAULT_SOLUTIONS, timeout_s: float 
             "masslib or solutions/ changed on disk while submissions ran; the hidden tests can "
             f"no longer be trusted. {suspects[0][1]} changed; first noticed after "
             f"{suspects[0][0]} (or the notebook running beside it). Restore the files "
-            "(git status) and grade again.")
+            "(git status) and grade again."
+        )
 
     records, notes = {}, {}
     for book, run in zip(books, runs):
@@ -360,7 +429,8 @@ def grade(submissions_dir, *, solutions_dir=DEFAULT_SOLUTIONS, timeout_s: float 
             key = (book.student, ex_id)
             if key in records:
                 notes.setdefault(key, []).append(
-                    f"{book.path.name} also holds {ex_id}; graded {records[key]['file']}")
+                    f"{book.path.name} also holds {ex_id}; graded {records[key]['file']}"
+                )
                 continue
             records[key] = rec
     results = _run_hidden([records[k] for k in sorted(records)], refs)
@@ -384,8 +454,11 @@ def grade(submissions_dir, *, solutions_dir=DEFAULT_SOLUTIONS, timeout_s: float 
                 else:
                     tests.append((desc, pts if row["passed"] else 0, pts, row["reason"]))
             points[(s, ex_id)] = sum(t[1] for t in tests)
-            details[(s, ex_id)] = {"record": rec, "tests": tests,
-                                   "notes": notes.get((s, ex_id), [])}
+            details[(s, ex_id)] = {
+                "record": rec,
+                "tests": tests,
+                "notes": notes.get((s, ex_id), []),
+            }
     wall = {str(b.path): (r.wall_s if r else 0.0) for b, r in zip(books, runs)}
     return Gradebook(list(refs.values()), students, points, details, wall)
 

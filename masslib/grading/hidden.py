@@ -22,6 +22,7 @@ what the trainee's feedback shows; a failure shows only the reason raised
 with :class:`CheckFailed` (the judge's hint), never the test's code, its
 inputs or the expected value.
 """
+
 from __future__ import annotations
 
 import json
@@ -30,8 +31,8 @@ import os
 
 import pytest
 
-from . import keys
-from .spec import _as_float, judge
+from masslib.grading import keys
+from masslib.grading.spec import _as_float, judge
 
 ANSWERS_ENV = "MASSLIB_GRADING_ANSWERS"
 RESULTS_ENV = "MASSLIB_GRADING_RESULTS"
@@ -43,9 +44,11 @@ class CheckFailed(AssertionError):
 
 def points(n):
     """Decorator: the test is worth ``n`` points."""
+
     def mark(fn):
         fn.points = n
         return fn
+
     return mark
 
 
@@ -87,8 +90,9 @@ def expect_part(submission: Submission, part_id: str):
         raise CheckFailed(verdict.message)
 
 
-def expect_probe(submission: Submission, name: str, expected: list, *, rel_tol=0.0,
-                 abs_tol=0.0, what=""):
+def expect_probe(
+    submission: Submission, name: str, expected: list, *, rel_tol=0.0, abs_tol=0.0, what=""
+):
     """Compare the hidden calls of ``name`` with expected numbers, without revealing them.
 
     Each expected item is a number or a sequence of numbers (compared element-wise).
@@ -98,26 +102,34 @@ def expect_probe(submission: Submission, name: str, expected: list, *, rel_tol=0
 
     def close(got, exp):
         got = _as_float(got)
-        return got is not None and math.isfinite(got) and abs(got - exp) <= max(
-            abs_tol, rel_tol * abs(exp))
+        return (
+            got is not None
+            and math.isfinite(got)
+            and abs(got - exp) <= max(abs_tol, rel_tol * abs(exp))
+        )
 
     for call, exp in zip(calls, expected):
         if "error" in call:
             raise CheckFailed(call["error"])
         got = call["value"]
         if isinstance(exp, (list, tuple)):
-            ok = (isinstance(got, list) and len(got) == len(exp)
-                  and all(close(g, e) for g, e in zip(got, exp)))
+            ok = (
+                isinstance(got, list)
+                and len(got) == len(exp)
+                and all(close(g, e) for g, e in zip(got, exp))
+            )
         else:
             ok = close(got, exp)
         bad += not ok
     if bad or len(calls) != len(expected):
-        raise CheckFailed(f"`{name}()` gave a wrong {what or 'result'} for {bad} of "
-                          f"{len(expected)} hidden cases")
+        raise CheckFailed(
+            f"`{name}()` gave a wrong {what or 'result'} for {bad} of {len(expected)} hidden cases"
+        )
 
 
 # --------------------------------------------------------------------------
 # pytest plugin (loaded with ``-p masslib.grading.hidden`` by the grader)
+
 
 def _submissions(config):
     if not hasattr(config, "_mass_subs"):
@@ -160,18 +172,24 @@ def pytest_runtest_makereport(item, call):
         return
     if rep.when == "call" or (rep.when == "setup" and not rep.passed):
         doc = (item.function.__doc__ or item.originalname).strip().splitlines()[0]
-        item.config._mass_results.append({
-            "student": sub.student, "exercise": sub.exercise, "test": item.originalname,
-            "description": doc, "points": getattr(item.function, "points", 1),
-            "passed": bool(rep.passed),
-            "reason": "" if rep.passed else _reason(call.excinfo),
-        })
+        item.config._mass_results.append(
+            {
+                "student": sub.student,
+                "exercise": sub.exercise,
+                "test": item.originalname,
+                "description": doc,
+                "points": getattr(item.function, "points", 1),
+                "passed": bool(rep.passed),
+                "reason": "" if rep.passed else _reason(call.excinfo),
+            }
+        )
 
 
 def pytest_sessionfinish(session, exitstatus):
     path = os.environ.get(RESULTS_ENV)
     if path and hasattr(session.config, "_mass_results"):
-        res = sorted(session.config._mass_results,
-                     key=lambda r: (r["student"], r["exercise"], r["test"]))
+        res = sorted(
+            session.config._mass_results, key=lambda r: (r["student"], r["exercise"], r["test"])
+        )
         with open(path, "w", encoding="utf-8") as fh:
             json.dump(res, fh, sort_keys=True, indent=1)

@@ -15,6 +15,7 @@ Those cells write JSON lines to a file; the child forwards them, with one
 "start"/"cell" message per trainee cell built from nbclient's outputs.
 nbclient's per-cell timeout interrupts a runaway cell, and the run goes on.
 """
+
 from __future__ import annotations
 
 import json
@@ -24,7 +25,7 @@ import signal
 
 import nbformat
 
-from .runner import ROOT
+from masslib.grading.runner import ROOT
 
 _ANSI = re.compile(r"\x1b\[[0-9;]*m")
 _CELL_LINE = re.compile(r"Cell In\[\d+\], line (\d+)")
@@ -119,7 +120,7 @@ def run_in_kernel(job: dict, chan) -> None:
             return
         with open(res, encoding="utf-8") as fh:
             lines = fh.read().splitlines()
-        for line in lines[sent[0]:]:
+        for line in lines[sent[0] :]:
             try:
                 chan.send(**json.loads(line))
             except ValueError:
@@ -136,19 +137,29 @@ def run_in_kernel(job: dict, chan) -> None:
             idx = owner[cell_index]
             n = job["cells"][idx]["n"]
             errors = [o for o in cell.get("outputs", []) if o.get("output_type") == "error"]
-            chan.send(type="cell", i=idx, n=n,
-                      error=describe_output_error(errors[0], n, limit_s, mem_mb) if errors
-                      else None)
+            chan.send(
+                type="cell",
+                i=idx,
+                n=n,
+                error=describe_output_error(errors[0], n, limit_s, mem_mb) if errors else None,
+            )
         forward()
 
     def timeout_for(cell):
         return INJECTED_TIMEOUT_S if cell.metadata.get("mass_injected") else limit_s
 
-    client = NotebookClient(nb, timeout=limit_s, timeout_func=timeout_for, allow_errors=True,
-                            interrupt_on_timeout=True,
-                            kernel_name="python3", startup_timeout=60,
-                            resources={"metadata": {"path": work}},
-                            on_cell_start=on_start, on_cell_executed=on_executed)
+    client = NotebookClient(
+        nb,
+        timeout=limit_s,
+        timeout_func=timeout_for,
+        allow_errors=True,
+        interrupt_on_timeout=True,
+        kernel_name="python3",
+        startup_timeout=60,
+        resources={"metadata": {"path": work}},
+        on_cell_start=on_start,
+        on_cell_executed=on_executed,
+    )
     try:
         client.execute()
     except DeadKernelError:

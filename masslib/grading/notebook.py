@@ -18,6 +18,7 @@ source with the instructor's notebook, so a deleted or edited graded cell is
 detected.  Cells also carry nbgrader metadata (``locked``/``solution``), so
 a school running nbgrader can use ``solutions/`` as its source notebooks.
 """
+
 from __future__ import annotations
 
 import hashlib
@@ -65,14 +66,20 @@ def exercises_in(nb) -> list:
 
 def locked_cells(nb, exercise_id: str) -> dict:
     """``{grade_id: source_hash}`` of the locked cells of one exercise."""
-    return {grade_id(c): source_hash(c.source) for c in nb.cells
-            if info(c).get("exercise") == exercise_id and info(c).get("role") in LOCKED_ROLES}
+    return {
+        grade_id(c): source_hash(c.source)
+        for c in nb.cells
+        if info(c).get("exercise") == exercise_id and info(c).get("role") in LOCKED_ROLES
+    }
 
 
 def solution_cells(nb, exercise_id: str) -> list:
     """grade_ids of one exercise's solution cells, in notebook order."""
-    return [grade_id(c) for c in nb.cells
-            if info(c).get("exercise") == exercise_id and info(c).get("role") == "solution"]
+    return [
+        grade_id(c)
+        for c in nb.cells
+        if info(c).get("exercise") == exercise_id and info(c).get("role") == "solution"
+    ]
 
 
 def strip_magics(source: str) -> str:

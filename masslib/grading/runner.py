@@ -20,6 +20,7 @@ and exercise cells are plain Python (magics are commented out).  With
 ``engine="kernel"`` the child runs the notebook in a kernel through nbclient
 instead (:mod:`.kernel_engine`), under the same limits.
 """
+
 from __future__ import annotations
 
 import json
@@ -36,8 +37,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[2]
-_BOOT = ("import sys; sys.path.insert(0, {root!r}); "
-         "from masslib.grading.child import main; main()")
+_BOOT = "import sys; sys.path.insert(0, {root!r}); from masslib.grading.child import main; main()"
 
 
 @dataclass
@@ -53,7 +53,7 @@ _NETNS = {}
 
 
 def network_isolation() -> str:
-    """"namespace" when the child can run in an empty network namespace, else "python".
+    """ "namespace" when the child can run in an empty network namespace, else "python".
 
     With ``unshare -rn`` (util-linux; needs unprivileged user namespaces or
     root) the child has no network interface at all.  Without it, only the
@@ -65,8 +65,12 @@ def network_isolation() -> str:
         exe = shutil.which("unshare")
         if exe and os.environ.get("MASSLIB_GRADING_NETNS", "1") != "0":
             try:
-                ok = subprocess.run([exe, "-rn", sys.executable, "-c", "pass"],
-                                    capture_output=True, timeout=20).returncode == 0
+                ok = (
+                    subprocess.run(
+                        [exe, "-rn", sys.executable, "-c", "pass"], capture_output=True, timeout=20
+                    ).returncode
+                    == 0
+                )
             except (OSError, subprocess.TimeoutExpired):
                 ok = False
             if ok:
@@ -81,6 +85,7 @@ def _limits(mem_mb, cpu_s):
         resource.setrlimit(resource.RLIMIT_CPU, (cpu_s, cpu_s + 5))
         resource.setrlimit(resource.RLIMIT_FSIZE, (64 * 2**20, 64 * 2**20))
         resource.setrlimit(resource.RLIMIT_CORE, (0, 0))
+
     return apply
 
 
@@ -89,10 +94,17 @@ def run_job(job: dict, *, timeout_s: float, mem_mb: int) -> RunResult:
     job = dict(job, mem_mb=mem_mb)
     t0 = time.perf_counter()
     with tempfile.TemporaryDirectory(prefix="mass-grade-") as work:
-        env = {"PATH": os.environ.get("PATH", "/usr/bin:/bin"), "HOME": work,
-               "MPLBACKEND": "Agg", "PYTHONHASHSEED": "0", "PYTHONDONTWRITEBYTECODE": "1",
-               "OMP_NUM_THREADS": "1", "OPENBLAS_NUM_THREADS": "1", "NUMBA_NUM_THREADS": "1",
-               "LANG": "C.UTF-8"}
+        env = {
+            "PATH": os.environ.get("PATH", "/usr/bin:/bin"),
+            "HOME": work,
+            "MPLBACKEND": "Agg",
+            "PYTHONHASHSEED": "0",
+            "PYTHONDONTWRITEBYTECODE": "1",
+            "OMP_NUM_THREADS": "1",
+            "OPENBLAS_NUM_THREADS": "1",
+            "NUMBA_NUM_THREADS": "1",
+            "LANG": "C.UTF-8",
+        }
         for keep in ("NUMBA_CACHE_DIR", "SYSTEMROOT"):
             if keep in os.environ:
                 env[keep] = os.environ[keep]
@@ -102,9 +114,14 @@ def run_job(job: dict, *, timeout_s: float, mem_mb: int) -> RunResult:
             cmd = [_NETNS["exe"], "-rn"] + cmd
         proc = subprocess.Popen(
             cmd,
-            stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=subprocess.DEVNULL,
-            cwd=work, env=env, start_new_session=True,
-            preexec_fn=_limits(mem_mb, int(timeout_s) + 1))
+            stdin=subprocess.PIPE,
+            stdout=subprocess.PIPE,
+            stderr=subprocess.DEVNULL,
+            cwd=work,
+            env=env,
+            start_new_session=True,
+            preexec_fn=_limits(mem_mb, int(timeout_s) + 1),
+        )
         killed, out, done = None, b"", False
         try:
             proc.stdin.write(json.dumps(job).encode())
@@ -117,8 +134,10 @@ def run_job(job: dict, *, timeout_s: float, mem_mb: int) -> RunResult:
             while True:
                 left = deadline - time.monotonic()
                 if left <= 0:
-                    killed = (f"killed: the notebook did not finish within the {timeout_s:g} s "
-                              "wall-clock limit")
+                    killed = (
+                        f"killed: the notebook did not finish within the {timeout_s:g} s "
+                        "wall-clock limit"
+                    )
                     break
                 if not sel.select(timeout=min(left, 1.0)):
                     continue

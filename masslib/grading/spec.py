@@ -15,6 +15,7 @@ Each exercise key (``masslib/grading/keys/exNN_*.py``) builds one
 The same :func:`judge` is used by the trainee's self-check
 (:func:`masslib.grading.check`) and by the hidden tests of the grader.
 """
+
 from __future__ import annotations
 
 import math
@@ -169,6 +170,7 @@ class Verdict:
 # Normalising answers (also used by the grader's child process, so that what
 # crosses the process boundary is plain JSON).
 
+
 def to_plain(value, _depth=0):
     """Turn an answer into JSON-able data: float, list, str, bool, None or a type tag.
 
@@ -267,8 +269,10 @@ def type_problem(plain, part: Part):
             if isinstance(plain, list) and len(plain) == 1 and _as_float(plain[0]) is not None:
                 return f"give a single number{unit}, not a list holding one number"
             if isinstance(plain, str):
-                return (f"give a number{unit}, not the text {plain[:20]!r}: write the value "
-                        "without quotes or unit letters (units are implied by the question)")
+                return (
+                    f"give a number{unit}, not the text {plain[:20]!r}: write the value "
+                    "without quotes or unit letters (units are implied by the question)"
+                )
             return f"give a single number{unit}; got a {_type_name(plain)}"
         if not math.isfinite(x):
             return f"the answer is not a finite number ({x}); check for a division by zero"
@@ -291,8 +295,11 @@ def type_problem(plain, part: Part):
             return f"give a whole number (an int); got a {_type_name(plain)}"
         return None
     if part.kind == "choice":
-        if isinstance(plain, str) or (isinstance(plain, dict) and "__set__" in plain) or (
-                isinstance(plain, list) and all(isinstance(s, str) for s in plain)):
+        if (
+            isinstance(plain, str)
+            or (isinstance(plain, dict) and "__set__" in plain)
+            or (isinstance(plain, list) and all(isinstance(s, str) for s in plain))
+        ):
             key = _choice_key(plain)
             allowed = {c.lower() for c in part.choices}
             keys = key if isinstance(key, frozenset) else {key}
@@ -334,8 +341,9 @@ def judge(part: Part, data: dict, answer, *, plain: bool = False) -> Verdict:
             best = min(hits, key=lambda a: _distance(value, a.value, part))
             if best.note:
                 note = f" (closest to {best.note}; {len(accepted)} conventions accepted)"
-        return Verdict(part.id, "correct",
-                       f"{part.id}: correct: {part.what}, tolerance {tol}{note}.")
+        return Verdict(
+            part.id, "correct", f"{part.id}: correct: {part.what}, tolerance {tol}{note}."
+        )
     for hint in part.hints:
         try:
             wrong = hint.wrong(data)
@@ -343,6 +351,9 @@ def judge(part: Part, data: dict, answer, *, plain: bool = False) -> Verdict:
             continue
         if _matches(value, wrong, part):
             return Verdict(part.id, "wrong", f"{part.id}: not correct. Hint: {hint.message}")
-    return Verdict(part.id, "wrong",
-                   f"{part.id}: not within the tolerance ({tol}) of the expected "
-                   f"{part.what}. Hint: {part.generic_hint}")
+    return Verdict(
+        part.id,
+        "wrong",
+        f"{part.id}: not within the tolerance ({tol}) of the expected "
+        f"{part.what}. Hint: {part.generic_hint}",
+    )

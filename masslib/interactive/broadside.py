@@ -2,14 +2,15 @@
 
 Sliders set the separation speed and yaw rate of both cars, a toggle locks
 or frees the Ford's rear wheels.  Every change reruns TRAJECT for both
-vehicles (:meth:`masslib.examples.BroadsideCase.simulate`) and CRASH
-(:meth:`~masslib.examples.BroadsideCase.crash`, the Table 4-3 solution,
+vehicles (:meth:`masslib.cases.BroadsideCase.simulate`) and CRASH
+(:meth:`~masslib.cases.BroadsideCase.crash`, the Table 4-3 solution,
 eqs 4-11 … 4-13) and draws both paths on the **reconstructed** scene
 (:func:`plot_scene`) against its rest positions.
 
 The scene plotting helpers :func:`plot_scene` and :func:`plot_vehicle` are
 also used by the lesson's static figures.
 """
+
 from __future__ import annotations
 
 import math
@@ -17,9 +18,9 @@ import math
 import ipywidgets as widgets
 import numpy as np
 
-from ..examples import broadside
-from ..examples.broadside import FORD_FINAL_TRACTIVE_EFFORT, REPORT
-from .panel import Panel
+from masslib.cases import broadside
+from masslib.cases.broadside import FORD_FINAL_TRACTIVE_EFFORT, REPORT
+from masslib.interactive.panel import Panel
 
 #: Colours of vehicle 1 (Chevrolet) and vehicle 2 (Ford) in every figure.
 COLORS = ("tab:blue", "tab:red")
@@ -38,8 +39,13 @@ def plot_vehicle(ax, vehicle, x_ft, y_ft, heading_deg, **style):
     # a short stroke from the c.g. to the front bumper marks the heading
     th = math.radians(heading_deg)
     f = vehicle.front_bumper_in / 12.0
-    ax.plot([x_ft, x_ft + f * math.cos(th)], [y_ft, y_ft + f * math.sin(th)],
-            color=line.get_color(), lw=0.8, ls=line.get_linestyle())
+    ax.plot(
+        [x_ft, x_ft + f * math.cos(th)],
+        [y_ft, y_ft + f * math.sin(th)],
+        color=line.get_color(),
+        lw=0.8,
+        ls=line.get_linestyle(),
+    )
     ax.plot([x_ft], [y_ft], marker="o", ms=2.5, color=line.get_color())
     return line
 
@@ -48,7 +54,7 @@ def plot_scene(ax, case=None, *, rest=True, separation=True, legend=True):
     """The reconstructed broadside scene: roads, grass edge, separation and rest positions.
 
     Every element is reconstructed from the report's numbers (see
-    :mod:`masslib.examples.broadside`); the title says so.
+    :mod:`masslib.cases.broadside`); the title says so.
     """
     case = case or broadside()
     sc = case.scene
@@ -57,18 +63,41 @@ def plot_scene(ax, case=None, *, rest=True, separation=True, legend=True):
         ax.plot(xy[:, 0], xy[:, 1], color="0.35", lw=1.2, label="road edge" if k == 0 else None)
     (gx1, gy1), (gx2, gy2) = sc.grass_boundary_ft
     ax.axvspan(XLIM_FT[0], gx1, color="tab:green", alpha=0.12, lw=0)
-    ax.plot([gx1, gx2], [gy1, gy2], color="tab:green", lw=1.5, ls="--",
-            label="asphalt/grass boundary (grass to the left)")
+    ax.plot(
+        [gx1, gx2],
+        [gy1, gy2],
+        color="tab:green",
+        lw=1.5,
+        ls="--",
+        label="asphalt/grass boundary (grass to the left)",
+    )
     ax.plot([0.0], [0.0], marker="*", ms=12, color="k", ls="none", label="impact point")
     for i, veh in enumerate(case.vehicles):
         if separation:
             x, y = sc.separation_ft[i]
-            plot_vehicle(ax, veh, x, y, sc.heading_deg[i], color=COLORS[i], lw=1.2,
-                         label=f"{veh.name} at separation")
+            plot_vehicle(
+                ax,
+                veh,
+                x,
+                y,
+                sc.heading_deg[i],
+                color=COLORS[i],
+                lw=1.2,
+                label=f"{veh.name} at separation",
+            )
         if rest:
             x, y = sc.rest_ft[i]
-            plot_vehicle(ax, veh, x, y, sc.rest_heading_deg[i], color=COLORS[i], lw=1.0,
-                         ls=":", label=f"{veh.name} scene rest position")
+            plot_vehicle(
+                ax,
+                veh,
+                x,
+                y,
+                sc.rest_heading_deg[i],
+                color=COLORS[i],
+                lw=1.0,
+                ls=":",
+                label=f"{veh.name} scene rest position",
+            )
     ax.set_xlim(*XLIM_FT)
     ax.set_ylim(*YLIM_FT)
     ax.set_aspect("equal")
@@ -91,8 +120,16 @@ def plot_run(ax, traj, i, **style):
     style.setdefault("color", COLORS[i])
     ax.plot(traj.x_ft, traj.y_ft, **style)
     x, y = traj.rest_position_ft
-    plot_vehicle(ax, traj.vehicle, x, y, traj.rest_heading_deg, color=style["color"],
-                 lw=style.get("lw", 1.5), alpha=style.get("alpha", 1.0))
+    plot_vehicle(
+        ax,
+        traj.vehicle,
+        x,
+        y,
+        traj.rest_heading_deg,
+        color=style["color"],
+        lw=style.get("lw", 1.5),
+        alpha=style.get("alpha", 1.0),
+    )
 
 
 def rest_miss_ft(case, traj, i):
@@ -106,8 +143,9 @@ def run_pair(case, speeds_mph, yaw_rates_deg_s, ford_rear_locked):
     """Both post-crash runs and the CRASH result for one set of separation inputs."""
     te = FORD_FINAL_TRACTIVE_EFFORT if ford_rear_locked else FORD_FREE
     t1 = case.simulate(0, speed_mph=speeds_mph[0], yaw_rate_deg_s=yaw_rates_deg_s[0])
-    t2 = case.simulate(1, speed_mph=speeds_mph[1], yaw_rate_deg_s=yaw_rates_deg_s[1],
-                       tractive_effort_pct=te)
+    t2 = case.simulate(
+        1, speed_mph=speeds_mph[1], yaw_rate_deg_s=yaw_rates_deg_s[1], tractive_effort_pct=te
+    )
     res = case.crash(post_speed_mph=tuple(speeds_mph), post_yaw_rate_deg_s=tuple(yaw_rates_deg_s))
     return t1, t2, res
 
@@ -134,17 +172,22 @@ class BroadsidePanel(Panel):
         rows = []
         for i, t in enumerate((t1, t2)):
             state = "at rest" if t.stopped else "<b>still moving after 60 s</b>"
-            rows.append(f"{t.vehicle.name}: {state}, path {t.distance_ft:.1f} ft, end point "
-                        f"{rest_miss_ft(case, t, i):.1f} ft from the scene rest position")
-        rows.append(f"CRASH impact speeds: Chevrolet {res.impact_speed_mph[0]:.1f} mph, "
-                    f"Ford {res.impact_speed_mph[1]:.2f} mph (Table 5-10: "
-                    f"{t10['impact_speed_mph'][0]} and {t10['impact_speed_mph'][1]} mph); "
-                    f"impulse {res.impulse_lbf_s:.0f} lbf·s")
+            rows.append(
+                f"{t.vehicle.name}: {state}, path {t.distance_ft:.1f} ft, end point "
+                f"{rest_miss_ft(case, t, i):.1f} ft from the scene rest position"
+            )
+        rows.append(
+            f"CRASH impact speeds: Chevrolet {res.impact_speed_mph[0]:.1f} mph, "
+            f"Ford {res.impact_speed_mph[1]:.2f} mph (Table 5-10: "
+            f"{t10['impact_speed_mph'][0]} and {t10['impact_speed_mph'][1]} mph); "
+            f"impulse {res.impulse_lbf_s:.0f} lbf·s"
+        )
         return "<br>".join(rows)
 
 
-def build_broadside_panel(*, v1_mph=44.0, w1_deg_s=-10.0, v2_mph=42.3, w2_deg_s=25.0,
-                          ford_rear_locked=False) -> BroadsidePanel:
+def build_broadside_panel(
+    *, v1_mph=44.0, w1_deg_s=-10.0, v2_mph=42.3, w2_deg_s=25.0, ford_rear_locked=False
+) -> BroadsidePanel:
     """Sliders for both separation speeds/yaw rates and the Ford's rear wheels.
 
     Defaults are the report's starting point: the eq 5-1 hand-calculation
@@ -158,19 +201,48 @@ def build_broadside_panel(*, v1_mph=44.0, w1_deg_s=-10.0, v2_mph=42.3, w2_deg_s=
         ``controls``: v1_mph, w1_deg_s, v2_mph, w2_deg_s, ford_rear_locked;
         ``last``: (traj_chevrolet, traj_ford, ImpactResult) of the last draw.
     """
-    slider = dict(continuous_update=False, style={"description_width": "210px"},
-                  layout=widgets.Layout(width="520px"))
+    slider = dict(
+        continuous_update=False,
+        style={"description_width": "210px"},
+        layout=widgets.Layout(width="520px"),
+    )
     controls = {
-        "v1_mph": widgets.FloatSlider(value=v1_mph, min=15.0, max=50.0, step=0.5,
-                                      description="Chevrolet separation speed (mph)", **slider),
-        "w1_deg_s": widgets.FloatSlider(value=w1_deg_s, min=-60.0, max=60.0, step=1.0,
-                                        description="Chevrolet yaw rate (deg/s)", **slider),
-        "v2_mph": widgets.FloatSlider(value=v2_mph, min=15.0, max=50.0, step=0.5,
-                                      description="Ford separation speed (mph)", **slider),
-        "w2_deg_s": widgets.FloatSlider(value=w2_deg_s, min=-60.0, max=60.0, step=1.0,
-                                        description="Ford yaw rate (deg/s)", **slider),
-        "ford_rear_locked": widgets.ToggleButton(value=ford_rear_locked,
-                                                 description="Ford rear wheels locked",
-                                                 tooltip="free (0 %) ↔ locked (−100 %)"),
+        "v1_mph": widgets.FloatSlider(
+            value=v1_mph,
+            min=15.0,
+            max=50.0,
+            step=0.5,
+            description="Chevrolet separation speed (mph)",
+            **slider,
+        ),
+        "w1_deg_s": widgets.FloatSlider(
+            value=w1_deg_s,
+            min=-60.0,
+            max=60.0,
+            step=1.0,
+            description="Chevrolet yaw rate (deg/s)",
+            **slider,
+        ),
+        "v2_mph": widgets.FloatSlider(
+            value=v2_mph,
+            min=15.0,
+            max=50.0,
+            step=0.5,
+            description="Ford separation speed (mph)",
+            **slider,
+        ),
+        "w2_deg_s": widgets.FloatSlider(
+            value=w2_deg_s,
+            min=-60.0,
+            max=60.0,
+            step=1.0,
+            description="Ford yaw rate (deg/s)",
+            **slider,
+        ),
+        "ford_rear_locked": widgets.ToggleButton(
+            value=ford_rear_locked,
+            description="Ford rear wheels locked",
+            tooltip="free (0 %) ↔ locked (−100 %)",
+        ),
     }
     return BroadsidePanel(broadside(), controls)

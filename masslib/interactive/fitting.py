@@ -1,21 +1,22 @@
 """Lesson 13 panel: replay the automatic fit run by run, like the report's manual loop.
 
 An iteration slider steps through the recorded model evaluations of
-:func:`masslib.fit.fit_broadside` (each one a pair of TRAJECT runs); a
+:func:`masslib.studies.fit.fit_broadside` (each one a pair of TRAJECT runs); a
 toggle switches between the two hypotheses (Ford rear wheels locked or
 free).  The figure shows both paths of that run on the **reconstructed**
 scene and, below, the fit's cost against the run number.
 """
+
 from __future__ import annotations
 
 import ipywidgets as widgets
 import numpy as np
 
-from .. import fit
-from ..examples import broadside
-from ..trajectory import simulate
-from .broadside import outside_legend, plot_run, plot_scene
-from .panel import Panel
+from masslib.cases import broadside
+from masslib.interactive.broadside import outside_legend, plot_run, plot_scene
+from masslib.interactive.panel import Panel
+from masslib.physics.trajectory import simulate
+from masslib.studies import fit
 
 
 def replay_run(case, hypothesis_fit, number):
@@ -27,9 +28,15 @@ def replay_run(case, hypothesis_fit, number):
         kw = dict(runs[j], **hypothesis_fit.overrides[j])
         veh = kw.pop("vehicle")
         s = it.separation[j]
-        out.append(simulate(veh, speed_mph=s.speed_mph,
-                            velocity_direction_deg=s.velocity_direction_deg,
-                            yaw_rate_deg_s=s.yaw_rate_deg_s, **kw))
+        out.append(
+            simulate(
+                veh,
+                speed_mph=s.speed_mph,
+                velocity_direction_deg=s.velocity_direction_deg,
+                yaw_rate_deg_s=s.yaw_rate_deg_s,
+                **kw,
+            )
+        )
     return it, out
 
 
@@ -64,17 +71,20 @@ class FittingPanel(Panel):
         ax2.grid(alpha=0.3)
         fig.subplots_adjust(left=0.1, right=0.62, bottom=0.08, top=0.95, hspace=0.35)
         s1, s2 = it.separation
-        miss = [float(np.hypot(*(np.array(it.rest_ft[j]) - self.case.scene.rest_ft[j])))
-                for j in (0, 1)]
-        return (f"Run {run} of {n} ({hypothesis}): Chevrolet {s1.speed_mph:.2f} mph, "
-                f"{s1.velocity_direction_deg:.1f} deg, {s1.yaw_rate_deg_s:.1f} deg/s; Ford "
-                f"{s2.speed_mph:.2f} mph, {s2.velocity_direction_deg:.1f} deg, "
-                f"{s2.yaw_rate_deg_s:.1f} deg/s<br>rest positions miss the scene by "
-                f"{miss[0]:.2f} and {miss[1]:.2f} ft; cost {it.cost:.4g}")
+        miss = [
+            float(np.hypot(*(np.array(it.rest_ft[j]) - self.case.scene.rest_ft[j]))) for j in (0, 1)
+        ]
+        return (
+            f"Run {run} of {n} ({hypothesis}): Chevrolet {s1.speed_mph:.2f} mph, "
+            f"{s1.velocity_direction_deg:.1f} deg, {s1.yaw_rate_deg_s:.1f} deg/s; Ford "
+            f"{s2.speed_mph:.2f} mph, {s2.velocity_direction_deg:.1f} deg, "
+            f"{s2.yaw_rate_deg_s:.1f} deg/s<br>rest positions miss the scene by "
+            f"{miss[0]:.2f} and {miss[1]:.2f} ft; cost {it.cost:.4g}"
+        )
 
 
 def build_fitting_panel(result=None, case=None) -> FittingPanel:
-    """Replay panel for a broadside fit (runs :func:`masslib.fit.fit_broadside` if not given).
+    """Replay panel for a broadside fit (runs :func:`masslib.studies.fit.fit_broadside` if not given).
 
     Returns
     -------
@@ -88,9 +98,17 @@ def build_fitting_panel(result=None, case=None) -> FittingPanel:
     labels = list(result.fits)
     nmax = max(len(f.iterations) for f in result.fits.values())
     controls = {
-        "hypothesis": widgets.Dropdown(options=labels, value=result.best.label,
-                                       description="hypothesis"),
-        "run": widgets.IntSlider(value=1, min=1, max=nmax, step=1, continuous_update=False,
-                                 description="run", layout=widgets.Layout(width="520px")),
+        "hypothesis": widgets.Dropdown(
+            options=labels, value=result.best.label, description="hypothesis"
+        ),
+        "run": widgets.IntSlider(
+            value=1,
+            min=1,
+            max=nmax,
+            step=1,
+            continuous_update=False,
+            description="run",
+            layout=widgets.Layout(width="520px"),
+        ),
     }
     return FittingPanel(case, result, controls)

@@ -13,21 +13,24 @@ The panel takes a skid length and a drag factor and shows
 :func:`build_stopping_panel` (lesson 0) runs TRAJECT for a locked-wheel stop
 from a range of speeds and compares it with the hand formula v²/(2μg).
 
-All physics comes from :mod:`masslib.handcalc` and :mod:`masslib.trajectory`;
+All physics comes from :mod:`masslib.physics.handcalc` and :mod:`masslib.physics.trajectory`;
 this module only draws.
 """
+
 from __future__ import annotations
 
 import ipywidgets as widgets
 import numpy as np
 
-from .. import handcalc, trajectory
-from ..units import SKID_CONSTANT_EXACT, SKID_CONSTANT_REPORT
-from .panel import Panel
+from masslib.interactive.panel import Panel
+from masslib.physics import handcalc, trajectory
+from masslib.units import SKID_CONSTANT_EXACT, SKID_CONSTANT_REPORT
 
 #: Reference drag factors drawn on the chart (Table 5-7: asphalt, grass median).
-REFERENCE_DRAG = (("dry asphalt, f = 0.75 (Table 5-7)", 0.75),
-                  ("grass, f = 0.45 (Table 5-7)", 0.45))
+REFERENCE_DRAG = (
+    ("dry asphalt, f = 0.75 (Table 5-7)", 0.75),
+    ("grass, f = 0.45 (Table 5-7)", 0.45),
+)
 
 
 def skid_readout(distance_ft, drag_factor, constant):
@@ -35,9 +38,11 @@ def skid_readout(distance_ft, drag_factor, constant):
     other = SKID_CONSTANT_REPORT if constant != SKID_CONSTANT_REPORT else SKID_CONSTANT_EXACT
     s = handcalc.skid_speed_mph(distance_ft, drag_factor, constant=constant)
     s_other = handcalc.skid_speed_mph(distance_ft, drag_factor, constant=other)
-    return (f"<b>S = √({constant:.2f} × {distance_ft:.1f} ft × {drag_factor:.2f}) = {s:.1f} mph</b>"
-            f" &nbsp; (with C = {other:.2f}: {s_other:.2f} mph; difference "
-            f"{abs(s - s_other):.2f} mph)")
+    return (
+        f"<b>S = √({constant:.2f} × {distance_ft:.1f} ft × {drag_factor:.2f}) = {s:.1f} mph</b>"
+        f" &nbsp; (with C = {other:.2f}: {s_other:.2f} mph; difference "
+        f"{abs(s - s_other):.2f} mph)"
+    )
 
 
 def _draw(fig, distance_ft, drag_factor, constant):
@@ -45,10 +50,21 @@ def _draw(fig, distance_ft, drag_factor, constant):
     ax1, ax2 = fig.subplots(1, 2)
     speeds = np.linspace(0.0, 80.0, 161)
     for label, f in REFERENCE_DRAG:
-        ax1.plot(speeds, [handcalc.stopping_distance_ft(v, f) for v in speeds], "--", lw=1,
-                 label=label, zorder=3)  # on top, so it stays visible when f matches it
-    ax1.plot(speeds, [handcalc.stopping_distance_ft(v, drag_factor) for v in speeds], "k-",
-             lw=2, label=f"your f = {drag_factor:.2f}")
+        ax1.plot(
+            speeds,
+            [handcalc.stopping_distance_ft(v, f) for v in speeds],
+            "--",
+            lw=1,
+            label=label,
+            zorder=3,
+        )  # on top, so it stays visible when f matches it
+    ax1.plot(
+        speeds,
+        [handcalc.stopping_distance_ft(v, drag_factor) for v in speeds],
+        "k-",
+        lw=2,
+        label=f"your f = {drag_factor:.2f}",
+    )
     ax1.plot([s0], [distance_ft], "ro", label=f"{distance_ft:.0f} ft → {s0:.1f} mph")
     ax1.set_xlabel("speed at the start of the skid (mph)")
     ax1.set_ylabel("skid distance to stop (ft)")
@@ -64,8 +80,13 @@ def _draw(fig, distance_ft, drag_factor, constant):
     ax2.axhline(s0 / 2.0, color="gray", lw=0.8, ls=":")
     half = distance_ft * 0.75  # v² falls linearly: half the speed is left after 3/4 of the way
     ax2.plot([half], [s0 / 2.0], "o", color="gray")
-    ax2.annotate("half the speed is left\nafter 3/4 of the skid", (half, s0 / 2.0),
-                 textcoords="offset points", xytext=(-110, -30), fontsize=7)
+    ax2.annotate(
+        "half the speed is left\nafter 3/4 of the skid",
+        (half, s0 / 2.0),
+        textcoords="offset points",
+        xytext=(-110, -30),
+        fontsize=7,
+    )
     ax2.set_xlabel("distance along the skid (ft)")
     ax2.set_ylabel("speed (mph)")
     ax2.set_title("Speed along the skid")
@@ -94,14 +115,30 @@ def build_skid_panel(distance_ft=86.4, drag_factor=0.75, constant=SKID_CONSTANT_
         ``panel.controls`` holds ``distance_ft``, ``drag_factor``, ``constant``.
     """
     controls = {
-        "distance_ft": widgets.FloatSlider(value=distance_ft, min=5.0, max=300.0, step=0.5,
-                                           description="skid d (ft)", continuous_update=False),
-        "drag_factor": widgets.FloatSlider(value=drag_factor, min=0.1, max=1.2, step=0.01,
-                                           description="drag f (g)", continuous_update=False),
+        "distance_ft": widgets.FloatSlider(
+            value=distance_ft,
+            min=5.0,
+            max=300.0,
+            step=0.5,
+            description="skid d (ft)",
+            continuous_update=False,
+        ),
+        "drag_factor": widgets.FloatSlider(
+            value=drag_factor,
+            min=0.1,
+            max=1.2,
+            step=0.01,
+            description="drag f (g)",
+            continuous_update=False,
+        ),
         "constant": widgets.ToggleButtons(
-            options=[("C = 29.94 (exact)", SKID_CONSTANT_EXACT),
-                     ("C = 30 (eq 6-2 as printed)", float(SKID_CONSTANT_REPORT))],
-            value=float(constant), description="constant"),
+            options=[
+                ("C = 29.94 (exact)", SKID_CONSTANT_EXACT),
+                ("C = 30 (eq 6-2 as printed)", float(SKID_CONSTANT_REPORT)),
+            ],
+            value=float(constant),
+            description="constant",
+        ),
     }
     return Panel(controls, _draw, figsize=(9.0, 3.8))
 
@@ -112,13 +149,22 @@ STOP_SPEEDS_MPH = tuple(range(5, 71, 5))
 
 def _draw_stopping(fig, vehicle, mu, readout_speed_mph):
     speeds = np.array(STOP_SPEEDS_MPH, dtype=float)
-    runs = [trajectory.simulate(vehicle, speed_mph=s, heading_deg=0.0, tractive_effort_pct=-100.0,
-                                mu=mu) for s in speeds]
+    runs = [
+        trajectory.simulate(
+            vehicle, speed_mph=s, heading_deg=0.0, tractive_effort_pct=-100.0, mu=mu
+        )
+        for s in speeds
+    ]
     dist = np.array([r.distance_ft for r in runs])
     fine = np.linspace(0.0, speeds[-1], 141)
     ax = fig.add_subplot()
-    ax.plot(fine, [handcalc.stopping_distance_ft(v, mu) for v in fine], "k-", lw=1,
-            label="hand formula v²/(2μg)")
+    ax.plot(
+        fine,
+        [handcalc.stopping_distance_ft(v, mu) for v in fine],
+        "k-",
+        lw=1,
+        label="hand formula v²/(2μg)",
+    )
     ax.plot(speeds, dist, "o", color="C0", label=f"TRAJECT, all wheels locked, μ = {mu:.2f}")
     ax.set_xlabel("speed at the start of the skid (mph)")
     ax.set_ylabel("stopping distance (ft)")
@@ -129,14 +175,16 @@ def _draw_stopping(fig, vehicle, mu, readout_speed_mph):
     ax.legend(fontsize=8, loc="upper left")
     fig.tight_layout()
     d = dist[int(np.argmin(np.abs(speeds - readout_speed_mph)))]
-    return (f"At {readout_speed_mph:.0f} mph the car needs <b>{d:.0f} ft</b> to stop with "
-            f"μ = {mu:.2f} (hand formula: {handcalc.stopping_distance_ft(readout_speed_mph, mu):.0f} ft).")
+    return (
+        f"At {readout_speed_mph:.0f} mph the car needs <b>{d:.0f} ft</b> to stop with "
+        f"μ = {mu:.2f} (hand formula: {handcalc.stopping_distance_ft(readout_speed_mph, mu):.0f} ft)."
+    )
 
 
 def build_stopping_panel(vehicle, *, mu=0.75, readout_speed_mph=50.0) -> Panel:
     """A μ slider and the stopping distance of a locked-wheel stop against speed (lesson 0).
 
-    Each redraw runs :func:`masslib.trajectory.simulate` with all four wheels
+    Each redraw runs :func:`masslib.physics.trajectory.simulate` with all four wheels
     locked (tractive effort −100 %) from every speed in :data:`STOP_SPEEDS_MPH`
     and draws the hand formula v²/(2μg) (eq 6-1 solved for distance) beside it.
 
@@ -156,7 +204,9 @@ def build_stopping_panel(vehicle, *, mu=0.75, readout_speed_mph=50.0) -> Panel:
     """
     # continuous_update stays on (the default): a redraw is cheap (about 0.2 s), and the
     # real-browser test moves this slider with the keyboard
-    controls = {"mu": widgets.FloatSlider(value=mu, min=0.2, max=1.0, step=0.05,
-                                          description="μ")}
-    return Panel(controls, lambda fig, mu: _draw_stopping(fig, vehicle, mu, readout_speed_mph),
-                 figsize=(7.0, 4.0))
+    controls = {"mu": widgets.FloatSlider(value=mu, min=0.2, max=1.0, step=0.05, description="μ")}
+    return Panel(
+        controls,
+        lambda fig, mu: _draw_stopping(fig, vehicle, mu, readout_speed_mph),
+        figsize=(7.0, 4.0),
+    )

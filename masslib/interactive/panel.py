@@ -5,6 +5,7 @@ as a PNG in an :class:`ipywidgets.Image`, so it refreshes in place in any
 Jupyter front end (no interactive backend needed) and a test can read the
 PNG bytes to see that a change of a control changed the plot.
 """
+
 from __future__ import annotations
 
 import io
@@ -38,8 +39,9 @@ class Panel:
         self.updates = 0
         for w in self.controls.values():
             w.observe(self._changed, names="value")
-        self.widget = widgets.VBox([widgets.VBox(list(self.controls.values())), self.image,
-                                    self.readout])
+        self.widget = widgets.VBox(
+            [widgets.VBox(list(self.controls.values())), self.image, self.readout]
+        )
         self.update()
 
     @property

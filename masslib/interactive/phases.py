@@ -16,15 +16,16 @@ and the impact analysis (CRASH, :meth:`BroadsideCase.crash`) and shows
 The scene is reconstructed (Fig. 5-5 is missing from the report): the
 figure says so.
 """
+
 from __future__ import annotations
 
 import math
 
 import ipywidgets as widgets
 
-from ..examples import broadside
-from ..examples.broadside import FORD_FINAL_TRACTIVE_EFFORT
-from .panel import Panel
+from masslib.cases import broadside
+from masslib.cases.broadside import FORD_FINAL_TRACTIVE_EFFORT
+from masslib.interactive.panel import Panel
 
 COLORS = ("C0", "C3")
 NAMES = ("Chevrolet", "Ford")
@@ -60,23 +61,42 @@ def draw_scene(ax, case, trajectories=None, *, approach_ft=35.0):
         th = math.radians(sc.heading_deg[i])
         x0, y0 = sc.separation_ft[i]
         sx, sy = x0 - approach_ft * math.cos(th), y0 - approach_ft * math.sin(th)
-        ax.annotate("", xy=(x0, y0), xytext=(sx, sy),
-                    arrowprops=dict(arrowstyle="-|>", color=COLORS[i], lw=1.2, ls="--"))
-        ax.text(sx + (2.0 if i == 0 else 0.0), sy + (0.0 if i == 0 else 2.0),
-                f"{NAMES[i]}\npre-impact", color=COLORS[i], fontsize=7,
-                ha="left" if i == 0 else "center", va="bottom")
+        ax.annotate(
+            "",
+            xy=(x0, y0),
+            xytext=(sx, sy),
+            arrowprops=dict(arrowstyle="-|>", color=COLORS[i], lw=1.2, ls="--"),
+        )
+        ax.text(
+            sx + (2.0 if i == 0 else 0.0),
+            sy + (0.0 if i == 0 else 2.0),
+            f"{NAMES[i]}\npre-impact",
+            color=COLORS[i],
+            fontsize=7,
+            ha="left" if i == 0 else "center",
+            va="bottom",
+        )
         _outline(ax, veh, x0, y0, sc.heading_deg[i], COLORS[i], lw=1.5)
         rx, ry = sc.rest_ft[i]
-        ax.plot([rx], [ry], "*", color=COLORS[i], ms=11, mec="k", mew=0.5,
-                label=f"{NAMES[i]} rest (reconstructed)")
+        ax.plot(
+            [rx],
+            [ry],
+            "*",
+            color=COLORS[i],
+            ms=11,
+            mec="k",
+            mew=0.5,
+            label=f"{NAMES[i]} rest (reconstructed)",
+        )
     ax.plot([0.0], [0.0], "kx", ms=9, mew=2, label="impact point")
     if trajectories is not None:
         for i, (veh, t) in enumerate(zip(case.vehicles, trajectories)):
             ax.plot(t.x_ft, t.y_ft, color=COLORS[i], lw=1.8, label=f"{NAMES[i]} post-impact path")
             step = max(1, int(round(0.75 / t.dt_s)))
             for k in range(step, len(t.t_s) - 1, step):
-                _outline(ax, veh, t.x_ft[k], t.y_ft[k], t.heading_deg[k], COLORS[i], lw=0.5,
-                         alpha=0.5)
+                _outline(
+                    ax, veh, t.x_ft[k], t.y_ft[k], t.heading_deg[k], COLORS[i], lw=0.5, alpha=0.5
+                )
             _outline(ax, veh, t.x_ft[-1], t.y_ft[-1], t.heading_deg[-1], COLORS[i], lw=1.5)
     ax.set_xlim(-50.0, 50.0)
     ax.set_ylim(-50.0, 125.0)
@@ -118,15 +138,20 @@ def _draw(fig, case, chevrolet_speed_mph, ford_speed_mph, ford_rear_locked):
         rx, ry = case.scene.rest_ft[i]
         miss = math.hypot(t.rest_position_ft[0] - rx, t.rest_position_ft[1] - ry)
         state = "at rest" if t.stopped else "<b>still moving after 60 s</b>"
-        lines.append(f"{NAMES[i]}: path {t.distance_ft:.1f} ft, {state}, "
-                     f"{miss:.1f} ft from the reconstructed rest position")
+        lines.append(
+            f"{NAMES[i]}: path {t.distance_ft:.1f} ft, {state}, "
+            f"{miss:.1f} ft from the reconstructed rest position"
+        )
     v = res.impact_speed_mph
-    return (f"<b>CRASH impact speeds: Chevrolet {v[0]:.1f} mph, Ford {v[1]:.1f} mph</b> "
-            f"(Table 5-10: 68.2 and 4.78)<br>" + "<br>".join(lines))
+    return (
+        f"<b>CRASH impact speeds: Chevrolet {v[0]:.1f} mph, Ford {v[1]:.1f} mph</b> "
+        f"(Table 5-10: 68.2 and 4.78)<br>" + "<br>".join(lines)
+    )
 
 
-def build_phases_panel(chevrolet_speed_mph=30.0, ford_speed_mph=40.0, ford_rear_locked=True,
-                       case=None) -> Panel:
+def build_phases_panel(
+    chevrolet_speed_mph=30.0, ford_speed_mph=40.0, ford_rear_locked=True, case=None
+) -> Panel:
     """Separation-speed sliders driving TRAJECT for both cars and CRASH.
 
     Parameters
@@ -137,7 +162,7 @@ def build_phases_panel(chevrolet_speed_mph=30.0, ford_speed_mph=40.0, ford_rear_
         Lock the Ford's rear wheels (the final reconstruction) or let them roll
         (the first try of chapter V).
     case : BroadsideCase, optional
-        Defaults to :func:`masslib.examples.broadside`.
+        Defaults to :func:`masslib.cases.broadside`.
 
     Returns
     -------
@@ -146,14 +171,26 @@ def build_phases_panel(chevrolet_speed_mph=30.0, ford_speed_mph=40.0, ford_rear_
     """
     case = case or broadside()
     controls = {
-        "chevrolet_speed_mph": widgets.FloatSlider(value=chevrolet_speed_mph, min=15.0, max=50.0,
-                                                   step=0.5, description="Chevrolet (mph)",
-                                                   continuous_update=False,
-                                                   style={"description_width": "initial"}),
-        "ford_speed_mph": widgets.FloatSlider(value=ford_speed_mph, min=20.0, max=55.0, step=0.5,
-                                              description="Ford (mph)", continuous_update=False,
-                                              style={"description_width": "initial"}),
-        "ford_rear_locked": widgets.Checkbox(value=ford_rear_locked,
-                                             description="Ford rear wheels locked"),
+        "chevrolet_speed_mph": widgets.FloatSlider(
+            value=chevrolet_speed_mph,
+            min=15.0,
+            max=50.0,
+            step=0.5,
+            description="Chevrolet (mph)",
+            continuous_update=False,
+            style={"description_width": "initial"},
+        ),
+        "ford_speed_mph": widgets.FloatSlider(
+            value=ford_speed_mph,
+            min=20.0,
+            max=55.0,
+            step=0.5,
+            description="Ford (mph)",
+            continuous_update=False,
+            style={"description_width": "initial"},
+        ),
+        "ford_rear_locked": widgets.Checkbox(
+            value=ford_rear_locked, description="Ford rear wheels locked"
+        ),
     }
     return Panel(controls, lambda fig, **v: _draw(fig, case, **v), figsize=(10.0, 6.0))

@@ -4,7 +4,7 @@ The broadside case had no braking before impact, so this module defines a
 **synthetic** pre-impact skid for teaching: the Chevrolet locks all four
 wheels :data:`SYNTHETIC_SKID_FT` ft before its impact position, on the
 case's asphalt (μ 0.75, C_μ −0.0002 s/in), heading straight at 90°.  A
-pre-crash TRAJECT run (:func:`masslib.trajectory.simulate` with
+pre-crash TRAJECT run (:func:`masslib.physics.trajectory.simulate` with
 ``t_end_s``) must end *at* the impact position *with* the CRASH impact
 speed (Table 5-10: 68.2 mph).  Two unknowns — the initial speed and the
 final time — and two conditions (chapter V, pre-crash analysis).
@@ -12,6 +12,7 @@ final time — and two conditions (chapter V, pre-crash analysis).
 :func:`run_precrash` runs one trial, :func:`mismatch` measures it and
 :func:`match_impact` finds both unknowns with ``scipy.optimize.root``.
 """
+
 from __future__ import annotations
 
 import math
@@ -20,17 +21,19 @@ import ipywidgets as widgets
 import numpy as np
 from scipy.optimize import root
 
-from .. import trajectory
-from ..examples import broadside
-from .broadside import COLORS, plot_scene, plot_vehicle
-from .panel import Panel
+from masslib.cases import broadside
+from masslib.interactive.broadside import COLORS, plot_scene, plot_vehicle
+from masslib.interactive.panel import Panel
+from masslib.physics import trajectory
 
 #: Length of the synthetic pre-impact skid of the Chevrolet, ft (SYNTHETIC, not in the report).
 SYNTHETIC_SKID_FT = 45.0
 #: All four wheels locked during the synthetic skid (RF, LF, RR, LR), %.
 SYNTHETIC_TRACTIVE_EFFORT = (-100.0, -100.0, -100.0, -100.0)
-LABEL = ("synthetic pre-impact skid (the broadside case had none): Chevrolet, all wheels "
-         f"locked for {SYNTHETIC_SKID_FT:g} ft before its impact position")
+LABEL = (
+    "synthetic pre-impact skid (the broadside case had none): Chevrolet, all wheels "
+    f"locked for {SYNTHETIC_SKID_FT:g} ft before its impact position"
+)
 
 
 def impact_position_ft(case):
@@ -48,10 +51,18 @@ def start_position_ft(case, skid_ft=SYNTHETIC_SKID_FT):
 def run_precrash(case, speed_mph, t_end_s, *, skid_ft=SYNTHETIC_SKID_FT, dt_s=0.01):
     """One pre-crash TRAJECT trial from the skid start, stopped at ``t_end_s``."""
     x, y = start_position_ft(case, skid_ft)
-    return trajectory.simulate(case.chevrolet, speed_mph=speed_mph,
-                               heading_deg=case.scene.heading_deg[0], x_ft=x, y_ft=y,
-                               tractive_effort_pct=SYNTHETIC_TRACTIVE_EFFORT,
-                               mu=case.mu_asphalt, c_mu=case.c_mu, t_end_s=t_end_s, dt_s=dt_s)
+    return trajectory.simulate(
+        case.chevrolet,
+        speed_mph=speed_mph,
+        heading_deg=case.scene.heading_deg[0],
+        x_ft=x,
+        y_ft=y,
+        tractive_effort_pct=SYNTHETIC_TRACTIVE_EFFORT,
+        mu=case.mu_asphalt,
+        c_mu=case.c_mu,
+        t_end_s=t_end_s,
+        dt_s=dt_s,
+    )
 
 
 def mismatch(case, traj, target_speed_mph):
@@ -77,6 +88,7 @@ def match_impact(case, target_speed_mph, *, skid_ft=SYNTHETIC_SKID_FT, guess=(75
     -------
     (speed_mph, t_end_s, Trajectory)
     """
+
     def f(p):
         tr = run_precrash(case, p[0], p[1], skid_ft=skid_ft)
         return mismatch(case, tr, target_speed_mph)
@@ -107,10 +119,21 @@ class PrecrashPanel(Panel):
         dist = np.concatenate([[0.0], np.cumsum(np.hypot(np.diff(tr.x_ft), np.diff(tr.y_ft)))])
         ax1 = fig.add_subplot(1, 2, 1)
         ax1.plot(dist, tr.speed_mph, color=COLORS[0], label="trial: speed along the skid")
-        ax1.plot([dist[-1]], [tr.speed_mph[-1]], "o", color=COLORS[0],
-                 label=f"trial at t = {t_end_s:.3f} s")
-        ax1.plot([SYNTHETIC_SKID_FT], [target], "*", ms=14, color="k",
-                 label=f"target: impact point, {target:.1f} mph (CRASH)")
+        ax1.plot(
+            [dist[-1]],
+            [tr.speed_mph[-1]],
+            "o",
+            color=COLORS[0],
+            label=f"trial at t = {t_end_s:.3f} s",
+        )
+        ax1.plot(
+            [SYNTHETIC_SKID_FT],
+            [target],
+            "*",
+            ms=14,
+            color="k",
+            label=f"target: impact point, {target:.1f} mph (CRASH)",
+        )
         ax1.axvline(SYNTHETIC_SKID_FT, color="0.5", ls=":", lw=1)
         ax1.set_xlim(0.0, 1.5 * SYNTHETIC_SKID_FT)
         ax1.set_ylim(40.0, 100.0)
@@ -124,25 +147,39 @@ class PrecrashPanel(Panel):
         fx, fy = case.scene.separation_ft[1]
         plot_vehicle(ax2, case.ford, fx, fy, case.scene.heading_deg[1], color=COLORS[1], lw=1.0)
         xi, yi = impact_position_ft(case)
-        plot_vehicle(ax2, case.chevrolet, xi, yi, case.scene.heading_deg[0], color="k", lw=1.0,
-                     ls=":")
+        plot_vehicle(
+            ax2, case.chevrolet, xi, yi, case.scene.heading_deg[0], color="k", lw=1.0, ls=":"
+        )
         ax2.plot(tr.x_ft, tr.y_ft, color=COLORS[0], lw=2)
-        plot_vehicle(ax2, case.chevrolet, tr.x_ft[-1], tr.y_ft[-1], tr.heading_deg[-1],
-                     color=COLORS[0], lw=1.5)
+        plot_vehicle(
+            ax2,
+            case.chevrolet,
+            tr.x_ft[-1],
+            tr.y_ft[-1],
+            tr.heading_deg[-1],
+            color=COLORS[0],
+            lw=1.5,
+        )
         x0, y0 = start_position_ft(case)
         ax2.plot([x0], [y0], "s", color=COLORS[0], ms=5)
         ax2.set_xlim(-35.0, 35.0)
         ax2.set_ylim(y0 - 15.0, yi + 25.0)
-        ax2.set_title("Plan view (reconstructed scene + synthetic skid)\n"
-                      "blue: trial end; dotted: Chevrolet at impact; red: Ford at impact", fontsize=9)
+        ax2.set_title(
+            "Plan view (reconstructed scene + synthetic skid)\n"
+            "blue: trial end; dotted: Chevrolet at impact; red: Ford at impact",
+            fontsize=9,
+        )
         fig.subplots_adjust(left=0.08, right=0.97, wspace=0.3, bottom=0.13, top=0.88)
         where = "short of" if dpos < 0 else "past"
         ok = abs(dpos) < 0.5 and abs(dv) < 0.5
-        verdict = ("<b style='color:#060'>match</b>" if ok else
-                   "<b style='color:#a60'>no match yet</b>")
-        return (f"At t = {t_end_s:.3f} s the Chevrolet is {abs(dpos):.2f} ft {where} the impact "
-                f"position, at {tr.final_speed_mph:.2f} mph (CRASH impact speed "
-                f"{target:.2f} mph, error {dv:+.2f} mph): {verdict}.")
+        verdict = (
+            "<b style='color:#060'>match</b>" if ok else "<b style='color:#a60'>no match yet</b>"
+        )
+        return (
+            f"At t = {t_end_s:.3f} s the Chevrolet is {abs(dpos):.2f} ft {where} the impact "
+            f"position, at {tr.final_speed_mph:.2f} mph (CRASH impact speed "
+            f"{target:.2f} mph, error {dv:+.2f} mph): {verdict}."
+        )
 
 
 def build_precrash_panel(*, speed_mph=75.0, t_end_s=0.40) -> PrecrashPanel:
@@ -153,13 +190,28 @@ def build_precrash_panel(*, speed_mph=75.0, t_end_s=0.40) -> PrecrashPanel:
     """
     case = broadside()
     target = case.crash().impact_speed_mph[0]
-    style = dict(continuous_update=False, style={"description_width": "170px"},
-                 layout=widgets.Layout(width="520px"))
+    style = dict(
+        continuous_update=False,
+        style={"description_width": "170px"},
+        layout=widgets.Layout(width="520px"),
+    )
     controls = {
-        "speed_mph": widgets.FloatSlider(value=speed_mph, min=60.0, max=90.0, step=0.1,
-                                         description="initial speed (mph)", **style),
-        "t_end_s": widgets.FloatSlider(value=t_end_s, min=0.1, max=1.0, step=0.005,
-                                       readout_format=".3f",
-                                       description="final time (s)", **style),
+        "speed_mph": widgets.FloatSlider(
+            value=speed_mph,
+            min=60.0,
+            max=90.0,
+            step=0.1,
+            description="initial speed (mph)",
+            **style,
+        ),
+        "t_end_s": widgets.FloatSlider(
+            value=t_end_s,
+            min=0.1,
+            max=1.0,
+            step=0.005,
+            readout_format=".3f",
+            description="final time (s)",
+            **style,
+        ),
     }
     return PrecrashPanel(case, target, controls)

@@ -6,6 +6,7 @@ equation number.  Every expected value is computed by ``masslib`` when the
 panel is built, never typed in, so the self-test follows the library.  Each
 question has a picture that sets the scene without giving the number away.
 """
+
 from __future__ import annotations
 
 import html
@@ -16,10 +17,11 @@ from typing import Callable
 import ipywidgets as widgets
 import numpy as np
 
-from .. import handcalc, skid, tire
-from ..examples import broadside
-from ..units import FT_S_PER_MPH, G_FT_S2, SKID_CONSTANT_REPORT
-from .panel import Panel
+from masslib.cases import broadside
+from masslib.interactive.panel import Panel
+from masslib.physics import handcalc, tire
+from masslib.skidlab import analysis as skid
+from masslib.units import FT_S_PER_MPH, G_FT_S2, SKID_CONSTANT_REPORT
 
 
 @dataclass(frozen=True)
@@ -38,8 +40,12 @@ class Question:
 def _plot_skid(ax):
     d = np.linspace(0.0, 200.0, 101)
     ax.plot(d, [handcalc.skid_speed_mph(x, 0.70) for x in d], label="C = 29.94 (exact)")
-    ax.plot(d, [handcalc.skid_speed_mph(x, 0.70, constant=SKID_CONSTANT_REPORT) for x in d],
-            ls="--", label="C = 30 (eq 6-2 as printed)")
+    ax.plot(
+        d,
+        [handcalc.skid_speed_mph(x, 0.70, constant=SKID_CONSTANT_REPORT) for x in d],
+        ls="--",
+        label="C = 30 (eq 6-2 as printed)",
+    )
     ax.axvline(120.0, color="0.5", ls=":", label="the skid: 120 ft")
     ax.set_xlabel("skid length d (ft)")
     ax.set_ylabel("speed at start of skid (mph)")
@@ -56,8 +62,9 @@ def _plot_separation(ax):
 
 
 def _plot_weighted(ax):
-    ax.bar(["asphalt (2/3 of 92 ft)", "grass (1/3 of 92 ft)"], [0.75, 0.45],
-           color=["0.5", "tab:green"])
+    ax.bar(
+        ["asphalt (2/3 of 92 ft)", "grass (1/3 of 92 ft)"], [0.75, 0.45], color=["0.5", "tab:green"]
+    )
     ax.set_ylabel("friction coefficient μ")
     ax.set_ylim(0.0, 1.0)
     ax.set_title("Ford's slide over two surfaces (chapter V)")
@@ -76,8 +83,9 @@ def _plot_beta(ax):
 
 def _plot_combined(ax):
     d = np.linspace(0.0, 45.0, 46)
-    ax.plot(45.0 - d, [handcalc.combined_speed_mph(handcalc.skid_speed_mph(x, 0.75), 68.2)
-                       for x in d])
+    ax.plot(
+        45.0 - d, [handcalc.combined_speed_mph(handcalc.skid_speed_mph(x, 0.75), 68.2) for x in d]
+    )
     ax.plot([45.0], [68.2], "k*", ms=12, label="impact: 68.2 mph")
     ax.set_xlabel("distance from the start of the skid marks (ft)")
     ax.set_ylabel("speed (mph)")
@@ -85,7 +93,8 @@ def _plot_combined(ax):
 
 
 def _plot_triangle(ax):
-    from .impact import broadside_values, plot_momentum_triangle
+    from masslib.interactive.impact import broadside_values, plot_momentum_triangle
+
     plot_momentum_triangle(ax, broadside_values(), title="Broadside impulse diagram")
 
 
@@ -94,8 +103,9 @@ def _plot_filter(ax):
     x = (t >= 0.05).astype(float)
     ax.plot(t, x, color="0.6", label="input step")
     ax.plot(t, skid.first_order_filter(x), label="α as printed (1/20)")
-    ax.plot(t, skid.first_order_filter(x, skid.filter_alpha_exact()), ls="--",
-            label="α = T_s/(T_s + T)")
+    ax.plot(
+        t, skid.first_order_filter(x, skid.filter_alpha_exact()), ls="--", label="α = T_s/(T_s + T)"
+    )
     ax.set_xlabel("time (s), T_s = 0.005 s, T = 0.1 s")
     ax.set_ylabel("filtered output D(n)")
     ax.set_title("Eq 6-12 first-order filter, step response")
@@ -116,46 +126,93 @@ def _case_restitution():
 
 
 QUESTIONS = (
-    Question("skid", "A car skidded to a stop in <b>120 ft</b> on a road with drag factor "
-             "<b>0.70</b>. Speed at the start of the skid?", "mph",
-             lambda: handcalc.skid_speed_mph(120.0, 0.70), 0.005,
-             "S = √(C·d·f) = √(29.94 · 120 · 0.70) ≈ 50.1 mph (eq 6-2). The printed constant 30 "
-             "gives 50.2 mph; both are accepted (errata: 30 is the rounded 2g/(22/15)²).",
-             _plot_skid),
-    Question("separation", "Eq 5-1: the Chevrolet slid <b>86.4 ft</b> after impact at "
-             "<b>μ = 0.75</b>, assuming every wheel slides. Separation speed?", "mph",
-             lambda: handcalc.separation_speed_mph(0.75, 86.4), 0.005,
-             "V = √(2μgd) = √(2 · 0.75 · 32.2 · 86.4) = 64.6 ft/s = 44.0 mph. The worksheet "
-             "prints g = 32.3 but used 32.2 (errata). The reconstruction needs only 30 mph: only "
-             "the front wheels were locked.", _plot_separation),
-    Question("weighted", "The Ford slid 2/3 of its path on asphalt (μ 0.75) and 1/3 on grass "
-             "(μ 0.45). Distance-weighted friction?", "",
-             lambda: handcalc.weighted_friction((0.75, 0.45), (2.0, 1.0)), 0.005,
-             "μ̄ = Σμ_k d_k / Σd_k = (2 · 0.75 + 0.45)/3 = 0.65 (chapter V).", _plot_weighted),
-    Question("beta", "Corrected eq 3-22: lateral force as a fraction of F_max at <b>β = 1.5</b>?",
-             "", lambda: tire.lateral_force_ratio(1.5), 0.005,
-             "f(β) = β − β|β|/3 + β³/27 = 1.5 − 0.75 + 0.125 = 0.875. The printed β³ (without "
-             "/27) would give 3.13 — more than the friction allows (errata).", _plot_beta),
-    Question("combined", "A car left <b>45 ft</b> of skid marks (f = 0.75) ending at an impact "
-             "at <b>68.2 mph</b>. Minimum speed at the start of the marks?", "mph",
-             lambda: handcalc.combined_speed_mph(handcalc.skid_speed_mph(45.0, 0.75), 68.2),
-             0.005,
-             "Energies add, speeds do not: S₀ = √(S_skid² + S_impact²) = √(31.8² + 68.2²) ≈ "
-             "75.2 mph. (With TRAJECT's speed-dependent μ the answer drops to about 73.5 mph: "
-             "lesson 10.)", _plot_combined),
-    Question("restitution", "Broadside case: coefficient of restitution along the impulse "
-             "direction (the usual definition)?", "", _case_restitution, 0.02,
-             "e = −(V₂τ − V₁τ)·n / (V₂o − V₁o)·n ≈ 0.146. The report's 0.158 is "
-             "(V₂τ − V₁τ)/(V₁o − V₂o) with scalar speeds (errata; lesson 05).", _plot_triangle),
-    Question("filter", "Eq 6-12 with T_s = 0.005 s and T = 0.1 s: the exact filter constant "
-             "T_s/(T_s + T)?", "", skid.filter_alpha_exact, 0.02,
-             "0.005/0.105 = 0.0476, not the printed 1/20. A 0.1 s time constant puts the −3 dB "
-             "point near 1/(2π · 0.1) ≈ 1.6 Hz, not 10 Hz (errata).", _plot_filter),
-    Question("worst", "Chapter VI 'worst case': a skid from <b>60 mph</b> at <b>μ = 0.5</b>. How "
-             "long does it last?", "s",
-             lambda: 60.0 * FT_S_PER_MPH / (0.5 * G_FT_S2), 0.01,
-             "t = v/(μg) = 88 ft/s / (0.5 · 32.2 ft/s²) = 5.47 s over 240 ft, not the printed "
-             "3.7 s — longer than a 5 s record (errata).", _plot_worst),
+    Question(
+        "skid",
+        "A car skidded to a stop in <b>120 ft</b> on a road with drag factor "
+        "<b>0.70</b>. Speed at the start of the skid?",
+        "mph",
+        lambda: handcalc.skid_speed_mph(120.0, 0.70),
+        0.005,
+        "S = √(C·d·f) = √(29.94 · 120 · 0.70) ≈ 50.1 mph (eq 6-2). The printed constant 30 "
+        "gives 50.2 mph; both are accepted (errata: 30 is the rounded 2g/(22/15)²).",
+        _plot_skid,
+    ),
+    Question(
+        "separation",
+        "Eq 5-1: the Chevrolet slid <b>86.4 ft</b> after impact at "
+        "<b>μ = 0.75</b>, assuming every wheel slides. Separation speed?",
+        "mph",
+        lambda: handcalc.separation_speed_mph(0.75, 86.4),
+        0.005,
+        "V = √(2μgd) = √(2 · 0.75 · 32.2 · 86.4) = 64.6 ft/s = 44.0 mph. The worksheet "
+        "prints g = 32.3 but used 32.2 (errata). The reconstruction needs only 30 mph: only "
+        "the front wheels were locked.",
+        _plot_separation,
+    ),
+    Question(
+        "weighted",
+        "The Ford slid 2/3 of its path on asphalt (μ 0.75) and 1/3 on grass "
+        "(μ 0.45). Distance-weighted friction?",
+        "",
+        lambda: handcalc.weighted_friction((0.75, 0.45), (2.0, 1.0)),
+        0.005,
+        "μ̄ = Σμ_k d_k / Σd_k = (2 · 0.75 + 0.45)/3 = 0.65 (chapter V).",
+        _plot_weighted,
+    ),
+    Question(
+        "beta",
+        "Corrected eq 3-22: lateral force as a fraction of F_max at <b>β = 1.5</b>?",
+        "",
+        lambda: tire.lateral_force_ratio(1.5),
+        0.005,
+        "f(β) = β − β|β|/3 + β³/27 = 1.5 − 0.75 + 0.125 = 0.875. The printed β³ (without "
+        "/27) would give 3.13 — more than the friction allows (errata).",
+        _plot_beta,
+    ),
+    Question(
+        "combined",
+        "A car left <b>45 ft</b> of skid marks (f = 0.75) ending at an impact "
+        "at <b>68.2 mph</b>. Minimum speed at the start of the marks?",
+        "mph",
+        lambda: handcalc.combined_speed_mph(handcalc.skid_speed_mph(45.0, 0.75), 68.2),
+        0.005,
+        "Energies add, speeds do not: S₀ = √(S_skid² + S_impact²) = √(31.8² + 68.2²) ≈ "
+        "75.2 mph. (With TRAJECT's speed-dependent μ the answer drops to about 73.5 mph: "
+        "lesson 10.)",
+        _plot_combined,
+    ),
+    Question(
+        "restitution",
+        "Broadside case: coefficient of restitution along the impulse "
+        "direction (the usual definition)?",
+        "",
+        _case_restitution,
+        0.02,
+        "e = −(V₂τ − V₁τ)·n / (V₂o − V₁o)·n ≈ 0.146. The report's 0.158 is "
+        "(V₂τ − V₁τ)/(V₁o − V₂o) with scalar speeds (errata; lesson 05).",
+        _plot_triangle,
+    ),
+    Question(
+        "filter",
+        "Eq 6-12 with T_s = 0.005 s and T = 0.1 s: the exact filter constant T_s/(T_s + T)?",
+        "",
+        skid.filter_alpha_exact,
+        0.02,
+        "0.005/0.105 = 0.0476, not the printed 1/20. A 0.1 s time constant puts the −3 dB "
+        "point near 1/(2π · 0.1) ≈ 1.6 Hz, not 10 Hz (errata).",
+        _plot_filter,
+    ),
+    Question(
+        "worst",
+        "Chapter VI 'worst case': a skid from <b>60 mph</b> at <b>μ = 0.5</b>. How "
+        "long does it last?",
+        "s",
+        lambda: 60.0 * FT_S_PER_MPH / (0.5 * G_FT_S2),
+        0.01,
+        "t = v/(μg) = 88 ft/s / (0.5 · 32.2 ft/s²) = 5.47 s over 240 ft, not the printed "
+        "3.7 s — longer than a 5 s record (errata).",
+        _plot_worst,
+    ),
 )
 
 
@@ -167,13 +224,18 @@ def judge(question: Question, text: str):
     try:
         value = float(text.replace(",", "."))
     except ValueError:
-        return "bad", f"{html.escape(text)!s} is not a number; type digits only (unit: " \
-                      f"{question.unit or 'none'})."
+        return (
+            "bad",
+            f"{html.escape(text)!s} is not a number; type digits only (unit: "
+            f"{question.unit or 'none'}).",
+        )
     expected = question.answer()
     if math.isfinite(value) and abs(value - expected) <= question.rel_tol * abs(expected):
         return "right", f"✔ {value:g} is correct (within {question.rel_tol:.1%})."
-    return "wrong", (f"✘ {value:g} is not within {question.rel_tol:.1%}. Check the units and "
-                     f"the formula, or tick 'show answer'.")
+    return "wrong", (
+        f"✘ {value:g} is not within {question.rel_tol:.1%}. Check the units and "
+        f"the formula, or tick 'show answer'."
+    )
 
 
 class SelfTestPanel(Panel):
@@ -197,8 +259,10 @@ class SelfTestPanel(Panel):
         fig.tight_layout()
         self.status, verdict = judge(q, answer)
         unit = f" (unit: {q.unit})" if q.unit else " (dimensionless)"
-        out = [f"<b>Question {question + 1} of {len(QUESTIONS)}.</b> {q.text}{unit}",
-               f"<i>{verdict}</i>"]
+        out = [
+            f"<b>Question {question + 1} of {len(QUESTIONS)}.</b> {q.text}{unit}",
+            f"<i>{verdict}</i>",
+        ]
         if reveal:
             out.append(f"<b>Answer: {q.answer():.4g} {q.unit}</b> — {html.escape(q.explanation)}")
         return "<br>".join(out)
@@ -212,10 +276,13 @@ def build_self_test(question: int = 0) -> SelfTestPanel:
     """
     controls = {
         "question": widgets.Dropdown(
-            options=[(f"{k + 1}. {q.key}", k) for k, q in enumerate(QUESTIONS)], value=question,
-            description="question"),
-        "answer": widgets.Text(value="", placeholder="your answer", description="answer",
-                               continuous_update=False),
+            options=[(f"{k + 1}. {q.key}", k) for k, q in enumerate(QUESTIONS)],
+            value=question,
+            description="question",
+        ),
+        "answer": widgets.Text(
+            value="", placeholder="your answer", description="answer", continuous_update=False
+        ),
         "reveal": widgets.Checkbox(value=False, description="show answer", indent=False),
     }
     return SelfTestPanel(controls)

@@ -12,19 +12,21 @@ The first two return a :class:`masslib.interactive.panel.Panel`
 :class:`KeypadPanel` (``.buttons``, ``.controls``, ``.figure``, ``.press()``,
 ``.png()``).
 """
+
 from __future__ import annotations
 
 import ipywidgets as widgets
 import numpy as np
 from scipy import integrate
 
-from ..skid import TRUNCATION_MPH, first_order_filter
-from ..units import G_FT_S2, ft_s_to_mph
-from .panel import Panel
+from masslib.interactive.panel import Panel
+from masslib.skidlab.analysis import TRUNCATION_MPH, first_order_filter
+from masslib.units import G_FT_S2, ft_s_to_mph
 
 
 def _default_session():
-    from ..examples.skidtest import skid_site_two
+    from masslib.cases.skidtest import skid_site_two
+
     return skid_site_two()
 
 
@@ -38,12 +40,15 @@ def recalibration_panel(session=None) -> Panel:
     tests = session.tests
     first = tests[0].analysis
     controls = {
-        "test": widgets.Dropdown(options=[(f"Test {t.number}", t.number) for t in tests],
-                                 value=1, description="test"),
-        "one_g": widgets.IntSlider(value=first.initial_one_g, min=first.zero_g + 20, max=255,
-                                   description="one g (byte)"),
-        "alpha": widgets.FloatSlider(value=0.05, min=0.01, max=0.5, step=0.005,
-                                     readout_format=".3f", description="filter α"),
+        "test": widgets.Dropdown(
+            options=[(f"Test {t.number}", t.number) for t in tests], value=1, description="test"
+        ),
+        "one_g": widgets.IntSlider(
+            value=first.initial_one_g, min=first.zero_g + 20, max=255, description="one g (byte)"
+        ),
+        "alpha": widgets.FloatSlider(
+            value=0.05, min=0.01, max=0.5, step=0.005, readout_format=".3f", description="filter α"
+        ),
         "filtered": widgets.Checkbox(value=False, description="integrate filtered data"),
     }
 
@@ -60,8 +65,13 @@ def recalibration_panel(session=None) -> Panel:
         v = v0 - G_FT_S2 * integrate.cumulative_simpson(mu[:end], dx=0.005, initial=0.0)
         ax1, ax2 = fig.subplots(2, 1, sharex=True)
         ax1.plot(t, excess / (one_g - z), color="0.75", lw=0.7, label="unfiltered")
-        ax1.plot(t, first_order_filter(excess, alpha) / (one_g - z), color="C0", lw=1.4,
-                 label=f"filtered, α = {alpha:.3f}")
+        ax1.plot(
+            t,
+            first_order_filter(excess, alpha) / (one_g - z),
+            color="C0",
+            lw=1.4,
+            label=f"filtered, α = {alpha:.3f}",
+        )
         ax1.set_ylabel("μ = (DATA − Z)/(O − Z)")
         ax1.set_ylim(-0.3, 1.3)
         ax1.legend(loc="upper right", fontsize=8)
@@ -75,12 +85,13 @@ def recalibration_panel(session=None) -> Panel:
         ax2.legend(loc="upper right", fontsize=8)
         v0_mph = ft_s_to_mph(v0)
         ok = band[0] <= v0_mph <= band[1]
-        verdict = ("<b style='color:green'>inside</b>" if ok else
-                   "<b style='color:red'>outside</b>")
-        return (f"one g = {one_g:02X}h: integral gives {v0_mph:.2f} mph at the brake signal; "
-                f"fifth wheel showed {a.recorded_speed_mph:g} mph, so the true speed is "
-                f"{band[0]:g}–{band[1]:g} mph: {verdict}. "
-                f"(Range found by masslib: {a.one_g_range.hex()}.)")
+        verdict = "<b style='color:green'>inside</b>" if ok else "<b style='color:red'>outside</b>"
+        return (
+            f"one g = {one_g:02X}h: integral gives {v0_mph:.2f} mph at the brake signal; "
+            f"fifth wheel showed {a.recorded_speed_mph:g} mph, so the true speed is "
+            f"{band[0]:g}–{band[1]:g} mph: {verdict}. "
+            f"(Range found by masslib: {a.one_g_range.hex()}.)"
+        )
 
     return Panel(controls, draw, figsize=(7.5, 5.0))
 
@@ -93,10 +104,12 @@ def site_estimate_panel(session=None) -> Panel:
     session = session or _default_session()
     curve = session.curve
     controls = {
-        "skid_length_ft": widgets.FloatSlider(value=65.0, min=5.0, max=250.0, step=0.5,
-                                              description="skid (ft)"),
-        "impact_speed_mph": widgets.FloatSlider(value=15.0, min=0.0, max=45.0, step=0.5,
-                                                description="impact (mph)"),
+        "skid_length_ft": widgets.FloatSlider(
+            value=65.0, min=5.0, max=250.0, step=0.5, description="skid (ft)"
+        ),
+        "impact_speed_mph": widgets.FloatSlider(
+            value=15.0, min=0.0, max=45.0, step=0.5, description="impact (mph)"
+        ),
     }
 
     def draw(fig, skid_length_ft, impact_speed_mph):
@@ -108,14 +121,30 @@ def site_estimate_panel(session=None) -> Panel:
         ax.plot(curve.speed_mph, curve.distance_ft, color="C0", lw=2, label="site curve")
         top = max(est.speed_mph, curve.max_tested_mph) + 3
         vx = np.linspace(curve.max_tested_mph, top, 20)
-        ax.plot(vx, curve.max_tested_ft + curve.slope_ft_per_mph * (vx - curve.max_tested_mph),
-                "C0--", lw=1, label="straight-line extension")
-        ax.plot([impact_speed_mph, impact_speed_mph, 0], [0, est.impact_distance_ft,
-                                                          est.impact_distance_ft], "C3:")
-        ax.plot([0, est.speed_mph, est.speed_mph], [est.total_distance_ft,
-                                                    est.total_distance_ft, 0], "C3-")
-        ax.annotate(f"{est.speed_mph:.1f} mph", (est.speed_mph, 0), textcoords="offset points",
-                    xytext=(4, 8), color="C3")
+        ax.plot(
+            vx,
+            curve.max_tested_ft + curve.slope_ft_per_mph * (vx - curve.max_tested_mph),
+            "C0--",
+            lw=1,
+            label="straight-line extension",
+        )
+        ax.plot(
+            [impact_speed_mph, impact_speed_mph, 0],
+            [0, est.impact_distance_ft, est.impact_distance_ft],
+            "C3:",
+        )
+        ax.plot(
+            [0, est.speed_mph, est.speed_mph],
+            [est.total_distance_ft, est.total_distance_ft, 0],
+            "C3-",
+        )
+        ax.annotate(
+            f"{est.speed_mph:.1f} mph",
+            (est.speed_mph, 0),
+            textcoords="offset points",
+            xytext=(4, 8),
+            color="C3",
+        )
         ax.set_xlabel("speed (mph)")
         ax.set_ylabel("distance to rest (ft)")
         ax.set_xlim(0, top)
@@ -130,8 +159,12 @@ def site_estimate_panel(session=None) -> Panel:
 # ------------------------------------------------------------------ keypad
 #: Segment end points (x0, y0, x1, y1) on a 1 × 2 digit cell: a … g.
 _SEGMENT_LINES = {
-    0: (0.1, 2.0, 0.9, 2.0), 1: (0.9, 2.0, 0.9, 1.0), 2: (0.9, 1.0, 0.9, 0.0),
-    3: (0.1, 0.0, 0.9, 0.0), 4: (0.1, 0.0, 0.1, 1.0), 5: (0.1, 1.0, 0.1, 2.0),
+    0: (0.1, 2.0, 0.9, 2.0),
+    1: (0.9, 2.0, 0.9, 1.0),
+    2: (0.9, 1.0, 0.9, 0.0),
+    3: (0.1, 0.0, 0.9, 0.0),
+    4: (0.1, 0.0, 0.1, 1.0),
+    5: (0.1, 1.0, 0.1, 2.0),
     6: (0.1, 1.0, 0.9, 1.0),
 }
 
@@ -143,8 +176,13 @@ def draw_segments(ax, segments, *, lit="red", dark="#3a0000"):
         x0 = i * 1.3 + (0.4 if i >= 4 else 0.0)  # a gap between address and data
         for bit, (xa, ya, xb, yb) in _SEGMENT_LINES.items():
             on = pattern >> bit & 1
-            ax.plot([x0 + xa, x0 + xb], [ya, yb], color=lit if on else dark, lw=6,
-                    solid_capstyle="round")
+            ax.plot(
+                [x0 + xa, x0 + xb],
+                [ya, yb],
+                color=lit if on else dark,
+                lw=6,
+                solid_capstyle="round",
+            )
     ax.set_xlim(-0.4, 6 * 1.3 + 0.4)
     ax.set_ylim(-0.4, 2.4)
     ax.set_aspect("equal")
@@ -156,7 +194,7 @@ class KeypadPanel:
     """The field unit's keypad and six-digit display as widgets.
 
     Buttons for 0–F, CAL, EX, TD, DG, EM, SM and RESET press the keys of a
-    :class:`~masslib.devices.accelerometer.LoggerUnit`; before EX the panel
+    :class:`~masslib.devices.skid_logger.accelerometer.LoggerUnit`; before EX the panel
     loads a run on the chosen site at the chosen speed (synthetic).  The
     display is drawn from the unit's raw seven-segment patterns.
 
@@ -176,17 +214,20 @@ class KeypadPanel:
         from matplotlib.backends.backend_agg import FigureCanvasAgg
         from matplotlib.figure import Figure
 
-        from ..devices.accelerometer import LoggerUnit
-        from ..devices.accel_physics import SITES
+        from masslib.devices.skid_logger.accel_physics import SITES
+        from masslib.devices.skid_logger.accelerometer import LoggerUnit
 
         self.unit = unit or LoggerUnit(seed=seed)
         self._sites = SITES
         self.controls = {
-            "site": widgets.Dropdown(options=[("site one (coarse)", "one"),
-                                              ("site two (polished)", "two")],
-                                     value="two", description="site"),
-            "speed_mph": widgets.FloatSlider(value=40.5, min=10.0, max=60.0, step=0.05,
-                                             description="speed (mph)"),
+            "site": widgets.Dropdown(
+                options=[("site one (coarse)", "one"), ("site two (polished)", "two")],
+                value="two",
+                description="site",
+            ),
+            "speed_mph": widgets.FloatSlider(
+                value=40.5, min=10.0, max=60.0, step=0.05, description="speed (mph)"
+            ),
         }
         self.buttons = {}
         rows = []
@@ -203,18 +244,20 @@ class KeypadPanel:
         self.image = widgets.Image(format="png")
         self.log = widgets.HTML()
         self.renders = 0
-        self.widget = widgets.VBox([self.image, widgets.VBox(rows),
-                                    widgets.VBox(list(self.controls.values())), self.log])
+        self.widget = widgets.VBox(
+            [self.image, widgets.VBox(rows), widgets.VBox(list(self.controls.values())), self.log]
+        )
         self._render()
 
     def press(self, key: str) -> str:
         """Press ``key``; EX first loads a run from the controls."""
-        from ..devices.accel_physics import SkidRun
+        from masslib.devices.skid_logger.accel_physics import SkidRun
 
         if key == "EX":
             site = self._sites[self.controls["site"].value]
-            self.unit.load_run(SkidRun(site, self.controls["speed_mph"].value,
-                                       seed=self.renders + 1))
+            self.unit.load_run(
+                SkidRun(site, self.controls["speed_mph"].value, seed=self.renders + 1)
+            )
         shown = self.unit.press(key)
         self._render()
         return shown
@@ -230,9 +273,10 @@ class KeypadPanel:
         self.image.value = buf.getvalue()
         recent = " ".join(self.unit.display_log[-12:])
         warn = "<br>".join(self.unit.warnings)
-        self.log.value = (f"<tt>display: {self.unit.display}</tt><br>"
-                          f"<tt>last routine: {recent}</tt>"
-                          + (f"<br><b>{warn}</b>" if warn else ""))
+        self.log.value = (
+            f"<tt>display: {self.unit.display}</tt><br>"
+            f"<tt>last routine: {recent}</tt>" + (f"<br><b>{warn}</b>" if warn else "")
+        )
         self.renders += 1
 
     def png(self) -> bytes:

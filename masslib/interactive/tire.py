@@ -8,11 +8,12 @@ cosine, driving by the full circle) is drawn as a dashed line.
 :func:`build_lateral_curve` — lateral force against slip angle with the
 corrected eq 3-22, showing how braking or driving shrinks the curve.
 
-Both call :func:`masslib.tire.tire_forces`; nothing here computes a force.
+Both call :func:`masslib.physics.tire.tire_forces`; nothing here computes a force.
 Drawing convention: the wheel points up the page and its left is to the left
 of the page, so the horizontal axes show F_L (positive to the wheel's left)
 increasing to the left.
 """
+
 from __future__ import annotations
 
 import math
@@ -21,9 +22,9 @@ import ipywidgets as widgets
 import numpy as np
 from matplotlib.patches import Rectangle
 
-from .. import tire
-from ..units import RAD_PER_DEG, mph_to_in_s
-from .panel import Panel
+from masslib.interactive.panel import Panel
+from masslib.physics import tire
+from masslib.units import RAD_PER_DEG, mph_to_in_s
 
 #: Defaults: a Chevrolet tire of the broadside case (quarter weight, chapter V stiffness).
 DEFAULT_LOAD_LBF = 962.0
@@ -31,13 +32,20 @@ DEFAULT_STIFFNESS_LBF_PER_DEG = 118.33
 WHEEL_SPEED_MPH = 30.0
 
 
-def wheel_forces(slip_angle_deg, tractive_effort_pct, mu, *, normal_load_lbf=DEFAULT_LOAD_LBF,
-                 cornering_stiffness_lbf_per_deg=DEFAULT_STIFFNESS_LBF_PER_DEG,
-                 speed_mph=WHEEL_SPEED_MPH, c_mu_s_per_in=0.0):
+def wheel_forces(
+    slip_angle_deg,
+    tractive_effort_pct,
+    mu,
+    *,
+    normal_load_lbf=DEFAULT_LOAD_LBF,
+    cornering_stiffness_lbf_per_deg=DEFAULT_STIFFNESS_LBF_PER_DEG,
+    speed_mph=WHEEL_SPEED_MPH,
+    c_mu_s_per_in=0.0,
+):
     """Forces on a wheel pointing along +x whose velocity makes ``slip_angle_deg`` with it.
 
     The wheel heading is 0 and the velocity direction γ = −α (eq 3-14 with
-    θ + ψ = 0), so the slip angle returned by :func:`masslib.tire.tire_forces`
+    θ + ψ = 0), so the slip angle returned by :func:`masslib.physics.tire.tire_forces`
     equals the one asked for (|α| < 90°).
 
     Returns
@@ -46,9 +54,16 @@ def wheel_forces(slip_angle_deg, tractive_effort_pct, mu, *, normal_load_lbf=DEF
     """
     gamma = -slip_angle_deg * RAD_PER_DEG
     v = mph_to_in_s(speed_mph)
-    fc, fl, alpha = tire.tire_forces(v * math.cos(gamma), v * math.sin(gamma), 0.0,
-                                     normal_load_lbf, mu, c_mu_s_per_in,
-                                     cornering_stiffness_lbf_per_deg, tractive_effort_pct)
+    fc, fl, alpha = tire.tire_forces(
+        v * math.cos(gamma),
+        v * math.sin(gamma),
+        0.0,
+        normal_load_lbf,
+        mu,
+        c_mu_s_per_in,
+        cornering_stiffness_lbf_per_deg,
+        tractive_effort_pct,
+    )
     return fc, fl, alpha / RAD_PER_DEG, (math.cos(gamma), math.sin(gamma))
 
 
@@ -65,23 +80,36 @@ def _mode(te):
 
 
 def _draw_circle(fig, tractive_effort_pct, slip_angle_deg, mu, normal_load_lbf):
-    fc, fl, alpha, (vc, vl) = wheel_forces(slip_angle_deg, tractive_effort_pct, mu,
-                                           normal_load_lbf=normal_load_lbf)
+    fc, fl, alpha, (vc, vl) = wheel_forces(
+        slip_angle_deg, tractive_effort_pct, mu, normal_load_lbf=normal_load_lbf
+    )
     fmax = mu * normal_load_lbf
     brake_limit = fmax * math.cos(alpha * RAD_PER_DEG)
     ax1, ax2 = fig.subplots(1, 2, gridspec_kw={"width_ratios": [1, 1.5]})
 
     # the wheel from above
     ax1.add_patch(_rect(0.25, 1.0))
-    ax1.annotate("", xy=(0, 1.6), xytext=(0, 0),
-                 arrowprops=dict(arrowstyle="-|>", color="0.4", lw=1, ls="--"))
+    ax1.annotate(
+        "",
+        xy=(0, 1.6),
+        xytext=(0, 0),
+        arrowprops=dict(arrowstyle="-|>", color="0.4", lw=1, ls="--"),
+    )
     ax1.text(0.05, 1.62, "heading", color="0.4", fontsize=8, ha="right")
-    ax1.annotate("", xy=(1.4 * vl, 1.4 * vc), xytext=(0, 0),
-                 arrowprops=dict(arrowstyle="-|>", color="C0", lw=2))
+    ax1.annotate(
+        "",
+        xy=(1.4 * vl, 1.4 * vc),
+        xytext=(0, 0),
+        arrowprops=dict(arrowstyle="-|>", color="C0", lw=2),
+    )
     ax1.text(1.45 * vl, 1.45 * vc, "velocity", color="C0", fontsize=8)
     if fmax > 0:
-        ax1.annotate("", xy=(1.4 * fl / fmax, 1.4 * fc / fmax), xytext=(0, 0),
-                     arrowprops=dict(arrowstyle="-|>", color="C3", lw=2))
+        ax1.annotate(
+            "",
+            xy=(1.4 * fl / fmax, 1.4 * fc / fmax),
+            xytext=(0, 0),
+            arrowprops=dict(arrowstyle="-|>", color="C3", lw=2),
+        )
         ax1.text(1.45 * fl / fmax, 1.45 * fc / fmax, "force", color="C3", fontsize=8)
     ax1.set_xlim(1.8, -1.8)  # the wheel's left is plotted to the left
     ax1.set_ylim(-1.8, 1.8)
@@ -91,15 +119,30 @@ def _draw_circle(fig, tractive_effort_pct, slip_angle_deg, mu, normal_load_lbf):
     ax1.set_title(f"wheel from above, α = {alpha:.1f}°", fontsize=10)
 
     th = np.linspace(0, 2 * math.pi, 200)
-    ax2.plot(fmax * np.cos(th), fmax * np.sin(th), "k-", lw=1.5, label=f"friction circle μW = {fmax:.0f} lbf")
-    ax2.axhline(-brake_limit, color="C1", ls="--", lw=1.2,
-                label=f"braking limit μW·cos α = {brake_limit:.0f} lbf")
+    ax2.plot(
+        fmax * np.cos(th),
+        fmax * np.sin(th),
+        "k-",
+        lw=1.5,
+        label=f"friction circle μW = {fmax:.0f} lbf",
+    )
+    ax2.axhline(
+        -brake_limit,
+        color="C1",
+        ls="--",
+        lw=1.2,
+        label=f"braking limit μW·cos α = {brake_limit:.0f} lbf",
+    )
     ax2.axhline(0, color="0.7", lw=0.6)
     ax2.axvline(0, color="0.7", lw=0.6)
-    ax2.annotate("", xy=(fl, fc), xytext=(0, 0), arrowprops=dict(arrowstyle="-|>", color="C3", lw=2.5))
+    ax2.annotate(
+        "", xy=(fl, fc), xytext=(0, 0), arrowprops=dict(arrowstyle="-|>", color="C3", lw=2.5)
+    )
     ax2.plot([fl, fl], [0, fc], ":", color="C3", lw=1)
     ax2.plot([0, fl], [fc, fc], ":", color="C3", lw=1)
-    ax2.plot([], [], "-", color="C3", lw=2.5, label=f"tire force: F_C = {fc:.0f}, F_L = {fl:.0f} lbf")
+    ax2.plot(
+        [], [], "-", color="C3", lw=2.5, label=f"tire force: F_C = {fc:.0f}, F_L = {fl:.0f} lbf"
+    )
     lim = 1.25 * max(fmax, 100.0)
     ax2.set_xlim(lim, -lim)  # positive F_L (to the wheel's left) drawn to the left
     ax2.set_ylim(-lim, lim)
@@ -110,17 +153,20 @@ def _draw_circle(fig, tractive_effort_pct, slip_angle_deg, mu, normal_load_lbf):
     ax2.legend(fontsize=7, loc="upper left")
     fig.tight_layout()
     used = math.hypot(fc, fl) / fmax if fmax > 0 else 0.0
-    return (f"α = {alpha:.1f}°, tractive effort {tractive_effort_pct:.0f} % ({_mode(tractive_effort_pct)})"
-            f"<br><b>F_C = {fc:.0f} lbf, F_L = {fl:.0f} lbf, |F| = {math.hypot(fc, fl):.0f} lbf</b> "
-            f"= {100 * used:.0f} % of μW = {fmax:.0f} lbf; braking limit μW·cos α = {brake_limit:.0f} lbf")
+    return (
+        f"α = {alpha:.1f}°, tractive effort {tractive_effort_pct:.0f} % ({_mode(tractive_effort_pct)})"
+        f"<br><b>F_C = {fc:.0f} lbf, F_L = {fl:.0f} lbf, |F| = {math.hypot(fc, fl):.0f} lbf</b> "
+        f"= {100 * used:.0f} % of μW = {fmax:.0f} lbf; braking limit μW·cos α = {brake_limit:.0f} lbf"
+    )
 
 
 def _rect(w, h):
     return Rectangle((-w / 2, -h / 2), w, h, facecolor="0.2", edgecolor="k")
 
 
-def build_friction_circle(tractive_effort_pct=-50.0, slip_angle_deg=5.0, mu=0.75,
-                          normal_load_lbf=DEFAULT_LOAD_LBF) -> Panel:
+def build_friction_circle(
+    tractive_effort_pct=-50.0, slip_angle_deg=5.0, mu=0.75, normal_load_lbf=DEFAULT_LOAD_LBF
+) -> Panel:
     """The friction-circle panel.
 
     Parameters
@@ -140,16 +186,31 @@ def build_friction_circle(tractive_effort_pct=-50.0, slip_angle_deg=5.0, mu=0.75
         Controls ``tractive_effort_pct``, ``slip_angle_deg``, ``mu``.
     """
     controls = {
-        "tractive_effort_pct": widgets.FloatSlider(value=tractive_effort_pct, min=-100.0, max=100.0,
-                                                   step=5.0, description="effort (%)",
-                                                   continuous_update=False),
-        "slip_angle_deg": widgets.FloatSlider(value=slip_angle_deg, min=-60.0, max=60.0, step=0.5,
-                                              description="slip α (deg)", continuous_update=False),
-        "mu": widgets.FloatSlider(value=mu, min=0.1, max=1.2, step=0.05, description="μ",
-                                  continuous_update=False),
+        "tractive_effort_pct": widgets.FloatSlider(
+            value=tractive_effort_pct,
+            min=-100.0,
+            max=100.0,
+            step=5.0,
+            description="effort (%)",
+            continuous_update=False,
+        ),
+        "slip_angle_deg": widgets.FloatSlider(
+            value=slip_angle_deg,
+            min=-60.0,
+            max=60.0,
+            step=0.5,
+            description="slip α (deg)",
+            continuous_update=False,
+        ),
+        "mu": widgets.FloatSlider(
+            value=mu, min=0.1, max=1.2, step=0.05, description="μ", continuous_update=False
+        ),
     }
-    return Panel(controls, lambda fig, **v: _draw_circle(fig, normal_load_lbf=normal_load_lbf, **v),
-                 figsize=(9.0, 4.6))
+    return Panel(
+        controls,
+        lambda fig, **v: _draw_circle(fig, normal_load_lbf=normal_load_lbf, **v),
+        figsize=(9.0, 4.6),
+    )
 
 
 def saturation_slip_deg(mu, normal_load_lbf, circumferential_lbf, cornering_stiffness_lbf_per_deg):
@@ -161,26 +222,50 @@ def saturation_slip_deg(mu, normal_load_lbf, circumferential_lbf, cornering_stif
 def _draw_curve(fig, tractive_effort_pct, mu, cornering_stiffness_lbf_per_deg, normal_load_lbf):
     alphas = np.linspace(0.0, 30.0, 121)
     ax = fig.subplots()
-    fl0 = [wheel_forces(a, 0.0, mu, normal_load_lbf=normal_load_lbf,
-                         cornering_stiffness_lbf_per_deg=cornering_stiffness_lbf_per_deg)[1]
-           for a in alphas]
-    res = [wheel_forces(a, tractive_effort_pct, mu, normal_load_lbf=normal_load_lbf,
-                        cornering_stiffness_lbf_per_deg=cornering_stiffness_lbf_per_deg)
-           for a in alphas]
+    fl0 = [
+        wheel_forces(
+            a,
+            0.0,
+            mu,
+            normal_load_lbf=normal_load_lbf,
+            cornering_stiffness_lbf_per_deg=cornering_stiffness_lbf_per_deg,
+        )[1]
+        for a in alphas
+    ]
+    res = [
+        wheel_forces(
+            a,
+            tractive_effort_pct,
+            mu,
+            normal_load_lbf=normal_load_lbf,
+            cornering_stiffness_lbf_per_deg=cornering_stiffness_lbf_per_deg,
+        )
+        for a in alphas
+    ]
     fl = [r[1] for r in res]  # positive α: velocity to the wheel's right, force to its left
     fmax = mu * normal_load_lbf
     ax.plot(alphas, fl0, color="0.6", lw=1.2, label="free rolling (effort 0 %)")
     ax.plot(alphas, fl, "k-", lw=2, label=f"effort {tractive_effort_pct:.0f} %")
-    ax.plot(alphas, cornering_stiffness_lbf_per_deg * alphas, "C0--", lw=1,
-            label=f"linear law C·α, C = {cornering_stiffness_lbf_per_deg:.0f} lbf/deg (eq 3-16)")
+    ax.plot(
+        alphas,
+        cornering_stiffness_lbf_per_deg * alphas,
+        "C0--",
+        lw=1,
+        label=f"linear law C·α, C = {cornering_stiffness_lbf_per_deg:.0f} lbf/deg (eq 3-16)",
+    )
     ax.axhline(fmax, color="C3", ls=":", lw=1, label=f"μW = {fmax:.0f} lbf")
     # saturation point of the chosen effort, at the F_C it has where it saturates
     fc_sat = res[-1][0]
     a_sat = saturation_slip_deg(mu, normal_load_lbf, fc_sat, cornering_stiffness_lbf_per_deg)
     if tractive_effort_pct > -100.0 and tractive_effort_pct < 100.0 and a_sat < 30.0:
         ax.axvline(a_sat, color="C2", ls="--", lw=1)
-        ax.text(a_sat + 0.3, 0.45 * fmax, f"full slide beyond\nα = {a_sat:.1f}° (β = 3)",
-                color="C2", fontsize=8)
+        ax.text(
+            a_sat + 0.3,
+            0.45 * fmax,
+            f"full slide beyond\nα = {a_sat:.1f}° (β = 3)",
+            color="C2",
+            fontsize=8,
+        )
     ax.set_xlim(0, 30)
     ax.set_ylim(0, 1.15 * fmax)
     ax.set_xlabel("slip angle α (deg)")
@@ -189,15 +274,25 @@ def _draw_curve(fig, tractive_effort_pct, mu, cornering_stiffness_lbf_per_deg, n
     ax.grid(alpha=0.3)
     ax.legend(fontsize=7, loc="lower right")
     fig.tight_layout()
-    f5 = wheel_forces(5.0, tractive_effort_pct, mu, normal_load_lbf=normal_load_lbf,
-                       cornering_stiffness_lbf_per_deg=cornering_stiffness_lbf_per_deg)[1]
-    return (f"at α = 5°: |F_L| = {f5:.0f} lbf with effort {tractive_effort_pct:.0f} % "
-            f"(free rolling: {fl0[20]:.0f} lbf); μW = {fmax:.0f} lbf")
+    f5 = wheel_forces(
+        5.0,
+        tractive_effort_pct,
+        mu,
+        normal_load_lbf=normal_load_lbf,
+        cornering_stiffness_lbf_per_deg=cornering_stiffness_lbf_per_deg,
+    )[1]
+    return (
+        f"at α = 5°: |F_L| = {f5:.0f} lbf with effort {tractive_effort_pct:.0f} % "
+        f"(free rolling: {fl0[20]:.0f} lbf); μW = {fmax:.0f} lbf"
+    )
 
 
-def build_lateral_curve(tractive_effort_pct=0.0, mu=0.75,
-                        cornering_stiffness_lbf_per_deg=DEFAULT_STIFFNESS_LBF_PER_DEG,
-                        normal_load_lbf=DEFAULT_LOAD_LBF) -> Panel:
+def build_lateral_curve(
+    tractive_effort_pct=0.0,
+    mu=0.75,
+    cornering_stiffness_lbf_per_deg=DEFAULT_STIFFNESS_LBF_PER_DEG,
+    normal_load_lbf=DEFAULT_LOAD_LBF,
+) -> Panel:
     """Lateral force against slip angle for a chosen effort, μ and stiffness.
 
     Returns
@@ -206,14 +301,28 @@ def build_lateral_curve(tractive_effort_pct=0.0, mu=0.75,
         Controls ``tractive_effort_pct``, ``mu``, ``cornering_stiffness_lbf_per_deg``.
     """
     controls = {
-        "tractive_effort_pct": widgets.FloatSlider(value=tractive_effort_pct, min=-100.0, max=100.0,
-                                                   step=5.0, description="effort (%)",
-                                                   continuous_update=False),
-        "mu": widgets.FloatSlider(value=mu, min=0.1, max=1.2, step=0.05, description="μ",
-                                  continuous_update=False),
+        "tractive_effort_pct": widgets.FloatSlider(
+            value=tractive_effort_pct,
+            min=-100.0,
+            max=100.0,
+            step=5.0,
+            description="effort (%)",
+            continuous_update=False,
+        ),
+        "mu": widgets.FloatSlider(
+            value=mu, min=0.1, max=1.2, step=0.05, description="μ", continuous_update=False
+        ),
         "cornering_stiffness_lbf_per_deg": widgets.FloatSlider(
-            value=cornering_stiffness_lbf_per_deg, min=50.0, max=300.0, step=5.0,
-            description="C (lbf/deg)", continuous_update=False),
+            value=cornering_stiffness_lbf_per_deg,
+            min=50.0,
+            max=300.0,
+            step=5.0,
+            description="C (lbf/deg)",
+            continuous_update=False,
+        ),
     }
-    return Panel(controls, lambda fig, **v: _draw_curve(fig, normal_load_lbf=normal_load_lbf, **v),
-                 figsize=(7.5, 4.2))
+    return Panel(
+        controls,
+        lambda fig, **v: _draw_curve(fig, normal_load_lbf=normal_load_lbf, **v),
+        figsize=(7.5, 4.2),
+    )

@@ -1,6 +1,6 @@
 """Interactive TRAJECT runs for lesson 04: steer, brake, lock wheels, watch.
 
-:func:`build_traject_panel` runs :func:`masslib.trajectory.simulate` for one
+:func:`build_traject_panel` runs :func:`masslib.physics.trajectory.simulate` for one
 vehicle (the broadside Chevrolet by default) starting at the origin heading
 up the page (90°), with
 
@@ -14,23 +14,25 @@ It shows the c.g. path with the vehicle outline every half second
 each wheel against time.  Runs go to rest; a car that is still moving after
 the 60 s limit is drawn for its first 10 s and reported as such.
 """
+
 from __future__ import annotations
 
 import ipywidgets as widgets
 import numpy as np
 
-from .. import trajectory
-from ..examples import broadside
-from ..vehicle import WHEEL_LABELS
-from .panel import Panel
+from masslib.cases import broadside
+from masslib.interactive.panel import Panel
+from masslib.physics import trajectory
+from masslib.physics.vehicle import WHEEL_LABELS
 
 #: How much of a run that never stops is drawn, s.
 SHOW_UNSTOPPED_S = 10.0
 OUTLINE_EVERY_S = 0.5
 
 
-def run(vehicle, *, speed_mph, steer_deg, brake_pct, locked, mu, yaw_rate_deg_s=0.0, c_mu=0.0,
-        dt_s=0.01):
+def run(
+    vehicle, *, speed_mph, steer_deg, brake_pct, locked, mu, yaw_rate_deg_s=0.0, c_mu=0.0, dt_s=0.01
+):
     """One TRAJECT run from the panel's inputs.
 
     Parameters
@@ -55,16 +57,41 @@ def run(vehicle, *, speed_mph, steer_deg, brake_pct, locked, mu, yaw_rate_deg_s=
     Trajectory
     """
     effort = tuple(-100.0 if lk else -float(brake_pct) for lk in locked)
-    return trajectory.simulate(vehicle, speed_mph=speed_mph, heading_deg=90.0,
-                               steer_deg=(steer_deg, steer_deg, 0.0, 0.0),
-                               tractive_effort_pct=effort, mu=mu, c_mu=c_mu, dt_s=dt_s,
-                               yaw_rate_deg_s=yaw_rate_deg_s)
+    return trajectory.simulate(
+        vehicle,
+        speed_mph=speed_mph,
+        heading_deg=90.0,
+        steer_deg=(steer_deg, steer_deg, 0.0, 0.0),
+        tractive_effort_pct=effort,
+        mu=mu,
+        c_mu=c_mu,
+        dt_s=dt_s,
+        yaw_rate_deg_s=yaw_rate_deg_s,
+    )
 
 
-def _draw(fig, vehicle, speed_mph, steer_deg, brake_pct, lock_rf, lock_lf, lock_rr, lock_lr, mu,
-          yaw_rate_deg_s):
-    t = run(vehicle, speed_mph=speed_mph, steer_deg=steer_deg, brake_pct=brake_pct,
-            locked=(lock_rf, lock_lf, lock_rr, lock_lr), mu=mu, yaw_rate_deg_s=yaw_rate_deg_s)
+def _draw(
+    fig,
+    vehicle,
+    speed_mph,
+    steer_deg,
+    brake_pct,
+    lock_rf,
+    lock_lf,
+    lock_rr,
+    lock_lr,
+    mu,
+    yaw_rate_deg_s,
+):
+    t = run(
+        vehicle,
+        speed_mph=speed_mph,
+        steer_deg=steer_deg,
+        brake_pct=brake_pct,
+        locked=(lock_rf, lock_lf, lock_rr, lock_lr),
+        mu=mu,
+        yaw_rate_deg_s=yaw_rate_deg_s,
+    )
     n = len(t.t_s) if t.stopped else int(np.searchsorted(t.t_s, SHOW_UNSTOPPED_S)) + 1
     gs = fig.add_gridspec(2, 2, width_ratios=[1.0, 1.2])
     ax = fig.add_subplot(gs[:, 0])
@@ -76,16 +103,23 @@ def _draw(fig, vehicle, speed_mph, steer_deg, brake_pct, lock_rf, lock_lf, lock_
     for k in list(range(0, n - 1, step)) + [n - 1]:
         o = vehicle.outline_ft(x[k], y[k], h[k])
         last = k == n - 1
-        ax.fill(o[:, 0], o[:, 1], facecolor="none", edgecolor="C3" if last else "C0",
-                lw=1.5 if last else 0.6)
+        ax.fill(
+            o[:, 0],
+            o[:, 1],
+            facecolor="none",
+            edgecolor="C3" if last else "C0",
+            lw=1.5 if last else 0.6,
+        )
         front = (o[0] + o[1]) / 2.0
         ax.plot([x[k], front[0]], [y[k], front[1]], color="C3" if last else "C0", lw=0.6)
     ax.set_aspect("equal", adjustable="datalim")
     ax.set_xlabel("x (ft)")
     ax.set_ylabel("y (ft)")
-    ax.set_title("path, outline every 0.5 s\n(red: " + ("at rest)" if t.stopped else
-                                                          f"after {SHOW_UNSTOPPED_S:g} s)"),
-                 fontsize=9)
+    ax.set_title(
+        "path, outline every 0.5 s\n(red: "
+        + ("at rest)" if t.stopped else f"after {SHOW_UNSTOPPED_S:g} s)"),
+        fontsize=9,
+    )
     ax.grid(alpha=0.3)
     for i, lab in enumerate(WHEEL_LABELS):
         axc.plot(t.t_s[:n], t.wheel_fc_lbf[:n, i], color=f"C{i}", label=lab)
@@ -104,23 +138,40 @@ def _draw(fig, vehicle, speed_mph, steer_deg, brake_pct, lock_rf, lock_lf, lock_
             mid = 0.5 * (hi + lo)
             a.set_ylim(mid - 50.0, mid + 50.0)
         a.ticklabel_format(axis="y", useOffset=False, style="plain")
-    axc.legend(fontsize=7, ncol=1, loc="upper left", bbox_to_anchor=(1.01, 1.0),
-               title="wheel", title_fontsize=7)
+    axc.legend(
+        fontsize=7,
+        ncol=1,
+        loc="upper left",
+        bbox_to_anchor=(1.01, 1.0),
+        title="wheel",
+        title_fontsize=7,
+    )
     fig.tight_layout()
     if t.stopped:
-        state = (f"<b>at rest after {t.rest_time_s:.2f} s, path {t.distance_ft:.1f} ft</b>, "
-                 f"rest at ({t.rest_position_ft[0]:.1f}, {t.rest_position_ft[1]:.1f}) ft, "
-                 f"heading {t.rest_heading_deg:.1f}°")
+        state = (
+            f"<b>at rest after {t.rest_time_s:.2f} s, path {t.distance_ft:.1f} ft</b>, "
+            f"rest at ({t.rest_position_ft[0]:.1f}, {t.rest_position_ft[1]:.1f}) ft, "
+            f"heading {t.rest_heading_deg:.1f}°"
+        )
     else:
-        state = (f"<b>not at rest: {t.end_reason}</b> (drawn for the first "
-                 f"{SHOW_UNSTOPPED_S:g} s); speed after {SHOW_UNSTOPPED_S:g} s "
-                 f"{t.speed_mph[n - 1]:.1f} mph")
-    return (state + f"; largest yaw rate {np.max(np.abs(t.yaw_rate_deg_s)):.0f} deg/s")
+        state = (
+            f"<b>not at rest: {t.end_reason}</b> (drawn for the first "
+            f"{SHOW_UNSTOPPED_S:g} s); speed after {SHOW_UNSTOPPED_S:g} s "
+            f"{t.speed_mph[n - 1]:.1f} mph"
+        )
+    return state + f"; largest yaw rate {np.max(np.abs(t.yaw_rate_deg_s)):.0f} deg/s"
 
 
-def build_traject_panel(vehicle=None, *, speed_mph=45.0, steer_deg=0.0, brake_pct=0.0,
-                        locked=(True, True, False, False), mu=0.75,
-                        yaw_rate_deg_s=0.0) -> Panel:
+def build_traject_panel(
+    vehicle=None,
+    *,
+    speed_mph=45.0,
+    steer_deg=0.0,
+    brake_pct=0.0,
+    locked=(True, True, False, False),
+    mu=0.75,
+    yaw_rate_deg_s=0.0,
+) -> Panel:
     """Sliders and check boxes driving one TRAJECT run.
 
     Parameters
@@ -139,22 +190,46 @@ def build_traject_panel(vehicle=None, *, speed_mph=45.0, steer_deg=0.0, brake_pc
     vehicle = vehicle or broadside().chevrolet
     style = {"description_width": "initial"}
     controls = {
-        "speed_mph": widgets.FloatSlider(value=speed_mph, min=10.0, max=70.0, step=1.0,
-                                         description="speed (mph)", continuous_update=False,
-                                         style=style),
-        "steer_deg": widgets.FloatSlider(value=steer_deg, min=-30.0, max=30.0, step=1.0,
-                                         description="front steer (deg, + left)",
-                                         continuous_update=False, style=style),
-        "brake_pct": widgets.FloatSlider(value=brake_pct, min=0.0, max=100.0, step=5.0,
-                                         description="braking, all wheels (%)",
-                                         continuous_update=False, style=style),
+        "speed_mph": widgets.FloatSlider(
+            value=speed_mph,
+            min=10.0,
+            max=70.0,
+            step=1.0,
+            description="speed (mph)",
+            continuous_update=False,
+            style=style,
+        ),
+        "steer_deg": widgets.FloatSlider(
+            value=steer_deg,
+            min=-30.0,
+            max=30.0,
+            step=1.0,
+            description="front steer (deg, + left)",
+            continuous_update=False,
+            style=style,
+        ),
+        "brake_pct": widgets.FloatSlider(
+            value=brake_pct,
+            min=0.0,
+            max=100.0,
+            step=5.0,
+            description="braking, all wheels (%)",
+            continuous_update=False,
+            style=style,
+        ),
     }
     for key, lab, val in zip(("lock_rf", "lock_lf", "lock_rr", "lock_lr"), WHEEL_LABELS, locked):
-        controls[key] = widgets.Checkbox(value=bool(val), description=f"lock {lab}",
-                                         indent=False)
-    controls["mu"] = widgets.FloatSlider(value=mu, min=0.2, max=1.0, step=0.05, description="μ",
-                                         continuous_update=False, style=style)
-    controls["yaw_rate_deg_s"] = widgets.FloatSlider(value=yaw_rate_deg_s, min=-30.0, max=30.0,
-                                                     step=1.0, description="initial yaw rate (deg/s)",
-                                                     continuous_update=False, style=style)
+        controls[key] = widgets.Checkbox(value=bool(val), description=f"lock {lab}", indent=False)
+    controls["mu"] = widgets.FloatSlider(
+        value=mu, min=0.2, max=1.0, step=0.05, description="μ", continuous_update=False, style=style
+    )
+    controls["yaw_rate_deg_s"] = widgets.FloatSlider(
+        value=yaw_rate_deg_s,
+        min=-30.0,
+        max=30.0,
+        step=1.0,
+        description="initial yaw rate (deg/s)",
+        continuous_update=False,
+        style=style,
+    )
     return Panel(controls, lambda fig, **v: _draw(fig, vehicle, **v), figsize=(10.0, 5.5))

@@ -12,24 +12,32 @@ underneath.
 driven by a ``Play`` widget (one frame per integration step), with buttons
 for the Table 5-3 keys and a line for STX special commands.
 """
+
 from __future__ import annotations
 
-import io
 import html
+import io
 
 import ipywidgets as widgets
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 
-from masslib.devices import tablet as tb
-from masslib.devices.tablet_controller import COMMANDS, hexbytes
+from masslib.devices.workstation import tablet as tb
+from masslib.devices.workstation.tablet_controller import COMMANDS, hexbytes
 
-GDU_KEYS = (("O", b"O", "impact point fixed"), ("V1", b"V1", "vehicle 1 fixed"),
-            ("V2", b"V2", "vehicle 2 fixed"), ("X1", b"X1", "magnification 1"),
-            ("X2", b"X2", "magnification 2"), ("X4", b"X4", "magnification 4"),
-            ("A", b"A", "alphanumeric"), ("G", b"G", "graphic"),
-            ("^S freeze", b"\x13", "DC3 freeze"), ("^Q resume", b"\x11", "DC1 resume"),
-            ("^C end", b"\x03", "ETX terminate"))
+GDU_KEYS = (
+    ("O", b"O", "impact point fixed"),
+    ("V1", b"V1", "vehicle 1 fixed"),
+    ("V2", b"V2", "vehicle 2 fixed"),
+    ("X1", b"X1", "magnification 1"),
+    ("X2", b"X2", "magnification 2"),
+    ("X4", b"X4", "magnification 4"),
+    ("A", b"A", "alphanumeric"),
+    ("G", b"G", "graphic"),
+    ("^S freeze", b"\x13", "DC3 freeze"),
+    ("^Q resume", b"\x11", "DC1 resume"),
+    ("^C end", b"\x03", "ETX terminate"),
+)
 
 
 def describe_packet(packet: bytes) -> str:
@@ -63,7 +71,7 @@ class TabletPanel:
             FigureCanvasAgg(self.figure)
         self.ax = self.figure.add_subplot()
         drawing.plot(self.ax, menu=True)
-        self._marks, = self.ax.plot([], [], "r.", ms=5)
+        (self._marks,) = self.ax.plot([], [], "r.", ms=5)
         self._picks: list = []
         self.live = live
         self.image = widgets.Image(format="png")
@@ -106,13 +114,18 @@ class TabletPanel:
             buf = io.BytesIO()
             self.figure.savefig(buf, format="png")
             self.image.value = buf.getvalue()
-        rows = "".join(f"<tr><td><code>{hexbytes(p)}</code></td><td>{html.escape(describe_packet(p))}"
-                       f"</td></tr>" for p in self.ws.packets[-8:])
+        rows = "".join(
+            f"<tr><td><code>{hexbytes(p)}</code></td><td>{html.escape(describe_packet(p))}"
+            f"</td></tr>"
+            for p in self.ws.packets[-8:]
+        )
         beeps = " ".join(b.kind for b in self.ws.beeps[-12:])
         last = self.ws.controller.messages[-1:] + [r.message for r in self.ws.os.responses[-1:]]
-        self.log.value = (f"<b>last packets</b><table>{rows}</table>"
-                          f"<b>beeps</b> (latest last): {html.escape(beeps)}<br>"
-                          f"<b>messages</b>: {html.escape(' | '.join(last))}")
+        self.log.value = (
+            f"<b>last packets</b><table>{rows}</table>"
+            f"<b>beeps</b> (latest last): {html.escape(beeps)}<br>"
+            f"<b>messages</b>: {html.escape(' | '.join(last))}"
+        )
 
     def png(self) -> bytes:
         buf = io.BytesIO()
@@ -141,27 +154,31 @@ class GDUPlayer:
         self.zoom = zoom
         self.image = widgets.Image(format="png", width=256 * zoom)
         n = gdu.playback.n_frames if gdu.playback is not None else 1
-        self.play = widgets.Play(value=0, min=0, max=n - 1, step=1, interval=10,
-                                 description="play")
+        self.play = widgets.Play(value=0, min=0, max=n - 1, step=1, interval=10, description="play")
         self.slider = widgets.IntSlider(value=0, min=0, max=n - 1, description="step")
         widgets.jslink((self.play, "value"), (self.slider, "value"))
         self.slider.observe(self._on_frame, names="value")
         self.play.observe(self._on_frame, names="value")
         self.buttons = {}
         for label, keys, tip in GDU_KEYS:
-            b = widgets.Button(description=label, tooltip=tip,
-                               layout=widgets.Layout(width="auto"))
+            b = widgets.Button(description=label, tooltip=tip, layout=widgets.Layout(width="auto"))
             b.on_click(lambda _b, k=keys: self.send(k))
             self.buttons[label] = b
-        self.special_text = widgets.Text(placeholder="PO, PR, E, L, F1, C, D",
-                                         description="^B line")
+        self.special_text = widgets.Text(
+            placeholder="PO, PR, E, L, F1, C, D", description="^B line"
+        )
         self.special_button = widgets.Button(description="send + CR")
         self.special_button.on_click(lambda _b: self.special(self.special_text.value))
         self.status = widgets.HTML()
-        self.widget = widgets.VBox([
-            self.image, widgets.HBox([self.play, self.slider]),
-            widgets.HBox(list(self.buttons.values())),
-            widgets.HBox([self.special_text, self.special_button]), self.status])
+        self.widget = widgets.VBox(
+            [
+                self.image,
+                widgets.HBox([self.play, self.slider]),
+                widgets.HBox(list(self.buttons.values())),
+                widgets.HBox([self.special_text, self.special_button]),
+                self.status,
+            ]
+        )
         self.refresh()
 
     def _on_frame(self, change) -> None:
@@ -192,9 +209,11 @@ class GDUPlayer:
         g = self.gdu
         self.image.value = g.png(zoom=self.zoom)
         t = "" if g.playback is None else f"t = {g.playback.t_s[g.frame]:.2f} s, "
-        self.status.value = (f"{t}view {g.view}, x{g.mag}, "
-                             f"{'alphanumeric' if g.alpha else 'graphic'}, "
-                             f"{'FROZEN' if g.frozen else 'running'}, state {g.state}")
+        self.status.value = (
+            f"{t}view {g.view}, x{g.mag}, "
+            f"{'alphanumeric' if g.alpha else 'graphic'}, "
+            f"{'FROZEN' if g.frozen else 'running'}, state {g.state}"
+        )
 
     def _ipython_display_(self):
         from IPython.display import display

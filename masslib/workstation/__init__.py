@@ -5,6 +5,7 @@
 ``FileLibrary``  numbered files 0–255 in a directory, atomic writes
 ``DataFile``     the edited file with its pre-crash and post-crash areas
 """
+
 from masslib.workstation.datafile import DataFile
 from masslib.workstation.host import MassOS, Response, Workstation
 from masslib.workstation.library import FileLibrary, atomic_write

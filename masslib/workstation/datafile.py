@@ -15,33 +15,49 @@ Values are stored exactly as they arrive, as the scaled integers of
 Table 5-1 (lengths in × 10, mass × 100, …); :mod:`masslib.workstation.execute`
 converts them to report units when a module runs.
 """
+
 from __future__ import annotations
 
 import copy
 import json
 
-from masslib.devices.tablet_controller import COMMANDS
+from masslib.devices.workstation.tablet_controller import COMMANDS
 
 #: command byte -> (scope, field name).  Scopes: scene, vehicle (shared),
 #: area, area_vehicle, area_zone (edited in the current data mode).
 FIELDS = {
-    0x35: ("scene", "image_area_in"), 0x34: ("scene", "scale_ft_per_in"),
-    0x32: ("scene", "n_vehicles"), 0x20: ("scene", "impact_ft100"),
-    0x28: ("vehicle", "a_in10"), 0x27: ("vehicle", "b_in10"), 0x26: ("vehicle", "tread_in10"),
-    0x25: ("vehicle", "mass100"), 0x24: ("vehicle", "front_bumper_in10"),
-    0x23: ("vehicle", "rear_bumper_in10"), 0x22: ("vehicle", "width_in10"),
+    0x35: ("scene", "image_area_in"),
+    0x34: ("scene", "scale_ft_per_in"),
+    0x32: ("scene", "n_vehicles"),
+    0x20: ("scene", "impact_ft100"),
+    0x28: ("vehicle", "a_in10"),
+    0x27: ("vehicle", "b_in10"),
+    0x26: ("vehicle", "tread_in10"),
+    0x25: ("vehicle", "mass100"),
+    0x24: ("vehicle", "front_bumper_in10"),
+    0x23: ("vehicle", "rear_bumper_in10"),
+    0x22: ("vehicle", "width_in10"),
     0x07: ("vehicle", "cornering_stiffness100"),
-    0x31: ("area", "t0_ms"), 0x30: ("area", "t1_ms"), 0x2F: ("area", "dt_ms"),
-    0x1F: ("area_vehicle", "pos0_ft100"), 0x1E: ("area_vehicle", "dir0_deg"),
-    0x1D: ("area_vehicle", "vdir0_deg"), 0x1C: ("area_vehicle", "v0_mph10"),
-    0x1B: ("area_vehicle", "yaw0_deg_s10"), 0x19: ("area_vehicle", "pos1_ft100"),
-    0x18: ("area_vehicle", "dir1_deg"), 0x14: ("area_vehicle", "n_steer_zones"),
-    0x0F: ("area_vehicle", "n_tractive_zones"), 0x0E: ("area_vehicle", "n_friction_zones"),
+    0x31: ("area", "t0_ms"),
+    0x30: ("area", "t1_ms"),
+    0x2F: ("area", "dt_ms"),
+    0x1F: ("area_vehicle", "pos0_ft100"),
+    0x1E: ("area_vehicle", "dir0_deg"),
+    0x1D: ("area_vehicle", "vdir0_deg"),
+    0x1C: ("area_vehicle", "v0_mph10"),
+    0x1B: ("area_vehicle", "yaw0_deg_s10"),
+    0x19: ("area_vehicle", "pos1_ft100"),
+    0x18: ("area_vehicle", "dir1_deg"),
+    0x14: ("area_vehicle", "n_steer_zones"),
+    0x0F: ("area_vehicle", "n_tractive_zones"),
+    0x0E: ("area_vehicle", "n_friction_zones"),
     0x13: ("area_vehicle", "steer_boundary_ft100"),
     0x0B: ("area_vehicle", "tractive_boundary_ft100"),
     0x0A: ("area_vehicle", "friction_boundary_ft100"),
-    0x12: ("area_zone", "rear_steer_deg"), 0x11: ("area_zone", "steer_deg"),
-    0x0D: ("area_zone", "tractive_pct10"), 0x09: ("area_zone", "mu100"),
+    0x12: ("area_zone", "rear_steer_deg"),
+    0x11: ("area_zone", "steer_deg"),
+    0x0D: ("area_zone", "tractive_pct10"),
+    0x09: ("area_zone", "mu100"),
     0x08: ("area_zone", "c_mu_1e5"),
 }
 FORMAT = "masslib-workstation-datafile-1"

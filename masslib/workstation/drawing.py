@@ -1,7 +1,7 @@
 """A scale drawing of the broadside scene for the tablet (our Fig. 5-5).
 
 The report's Fig. 5-5 did not survive, so this drawing is **reconstructed**
-from :func:`masslib.examples.broadside` (whose scene is itself
+from :func:`masslib.cases.broadside` (whose scene is itself
 reconstructed).  It holds what chapter V asks a drawing to show, in tablet
 inches: the impact point, each vehicle's c.g. at separation and at rest,
 1.5 in ticks for the headings and the separation velocity directions, the
@@ -11,6 +11,7 @@ Placement (course-defined): 10 ft per inch, impact point at (10, 3.5) in,
 image area A = 20 in, so the scene fits the part of the tablet that the
 GDU shows at ×1 (the lower 15 in of the 20 in square).
 """
+
 from __future__ import annotations
 
 import math
@@ -18,7 +19,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from masslib.devices import tablet as tb
+from masslib.devices.workstation import tablet as tb
 
 TICK_IN = 1.5
 LABEL = "reconstructed scale drawing (the report's Fig. 5-5 is missing)"
@@ -78,25 +79,30 @@ class ScaleDrawing:
     scale_ft_per_in: float
     impact_in: tuple
     image_area_pick_in: tuple
-    cg_in: tuple                 # c.g. at separation, per vehicle
-    heading_tick_in: tuple       # end of the 1.5 in heading tick, per vehicle
-    velocity_tick_in: tuple      # end of the 1.5 in velocity-direction tick, per vehicle
+    cg_in: tuple  # c.g. at separation, per vehicle
+    heading_tick_in: tuple  # end of the 1.5 in heading tick, per vehicle
+    velocity_tick_in: tuple  # end of the 1.5 in velocity-direction tick, per vehicle
     rest_in: tuple
     rest_tick_in: tuple
-    boundary_in: tuple           # two points on the Ford's asphalt/grass edge
-    background_in: list          # road-edge polylines
+    boundary_in: tuple  # two points on the Ford's asphalt/grass edge
+    background_in: list  # road-edge polylines
     label: str = LABEL
 
     def to_in(self, x_ft, y_ft):
         """Scene ft (impact point origin) → tablet inches."""
-        return (self.impact_in[0] + x_ft / self.scale_ft_per_in,
-                self.impact_in[1] + y_ft / self.scale_ft_per_in)
+        return (
+            self.impact_in[0] + x_ft / self.scale_ft_per_in,
+            self.impact_in[1] + y_ft / self.scale_ft_per_in,
+        )
 
     def along(self, i: int, tick: str, distance_in: float = 1.0):
         """A point ``distance_in`` from c.g. ``i`` along one of its ticks."""
         base = self.rest_in[i] if tick == "rest" else self.cg_in[i]
-        end = {"heading": self.heading_tick_in, "velocity": self.velocity_tick_in,
-               "rest": self.rest_tick_in}[tick][i]
+        end = {
+            "heading": self.heading_tick_in,
+            "velocity": self.velocity_tick_in,
+            "rest": self.rest_tick_in,
+        }[tick][i]
         d = np.subtract(end, base)
         return tuple(np.add(base, d / np.hypot(*d) * distance_in))
 
@@ -106,8 +112,9 @@ class ScaleDrawing:
 
         if ax is None:
             _, ax = plt.subplots(figsize=(8, 8.5 if menu else 7))
-        ax.add_patch(plt.Rectangle((0, 0), tb.GRAPHIC_W_IN, tb.GRAPHIC_H_IN, fill=False,
-                                   lw=0.8, color="0.5"))
+        ax.add_patch(
+            plt.Rectangle((0, 0), tb.GRAPHIC_W_IN, tb.GRAPHIC_H_IN, fill=False, lw=0.8, color="0.5")
+        )
         for line in self.background_in:
             xs, ys = zip(*line)
             ax.plot(xs, ys, "k-", lw=1.2)
@@ -118,36 +125,49 @@ class ScaleDrawing:
         for i in range(2):
             ax.plot(*self.cg_in[i], "o", mfc="none", mec="C%d" % i, ms=8, label=f"{names[i]} c.g.")
             for end, style in ((self.heading_tick_in[i], "-"), (self.velocity_tick_in[i], ":")):
-                ax.plot([self.cg_in[i][0], end[0]], [self.cg_in[i][1], end[1]], style,
-                        color="C%d" % i, lw=2)
+                ax.plot(
+                    [self.cg_in[i][0], end[0]],
+                    [self.cg_in[i][1], end[1]],
+                    style,
+                    color="C%d" % i,
+                    lw=2,
+                )
             ax.plot(*self.rest_in[i], "s", mfc="none", mec="C%d" % i, ms=8)
-            ax.plot([self.rest_in[i][0], self.rest_tick_in[i][0]],
-                    [self.rest_in[i][1], self.rest_tick_in[i][1]], "-", color="C%d" % i, lw=2)
+            ax.plot(
+                [self.rest_in[i][0], self.rest_tick_in[i][0]],
+                [self.rest_in[i][1], self.rest_tick_in[i][1]],
+                "-",
+                color="C%d" % i,
+                lw=2,
+            )
         if menu:
             for cell, (c, r) in tb.CELL_POSITIONS.items():
                 y0 = tb.MENU_Y0_IN + r
                 ax.add_patch(plt.Rectangle((c + 0.1, y0 + 0.1), 0.8, 0.8, fill=False, lw=0.6))
-                ax.text(c + 0.5, y0 + 0.5, tb.cell_label(cell), ha="center", va="center",
-                        fontsize=4.5)
+                ax.text(
+                    c + 0.5, y0 + 0.5, tb.cell_label(cell), ha="center", va="center", fontsize=4.5
+                )
         ax.set_xlim(-0.5, 22.5)
         ax.set_ylim(-0.5, 22 if menu else 17.5)
         ax.set_aspect("equal")
         ax.set_xlabel("tablet X (in)")
         ax.set_ylabel("tablet Y (in)")
-        ax.set_title(f"Broadside scene, {self.scale_ft_per_in:g} ft/in ({self.label})",
-                     fontsize=8)
+        ax.set_title(f"Broadside scene, {self.scale_ft_per_in:g} ft/in ({self.label})", fontsize=8)
         ax.legend(loc="lower left", fontsize=6)
         return ax
 
 
-def broadside_drawing(case=None, scale_ft_per_in: float = 10.0,
-                      impact_in: tuple = (10.0, 3.5)) -> ScaleDrawing:
-    """Build the reconstructed broadside drawing from ``masslib.examples.broadside()``."""
-    if case is None:
-        from masslib.examples import broadside
+def scene_drawing(
+    scene, scale_ft_per_in: float = 10.0, impact_in: tuple = (10.0, 3.5), label: str = LABEL
+) -> ScaleDrawing:
+    """A scale drawing of a two-vehicle scene, as the tablet sees it.
 
-        case = broadside()
-    sc = case.scene
+    ``scene`` needs ``separation_ft``, ``rest_ft``, ``heading_deg``,
+    ``post_direction_deg``, ``rest_heading_deg``, ``road_edges_ft`` and
+    ``grass_boundary_ft`` (the broadside's is
+    :func:`masslib.cases.session.broadside_drawing`).
+    """
+    sc = scene
     s = float(scale_ft_per_in)
     to_in = lambda x, y: (impact_in[0] + x / s, impact_in[1] + y / s)  # noqa: E731
 
@@ -157,7 +177,7 @@ def broadside_drawing(case=None, scale_ft_per_in: float = 10.0,
 
     cg = tuple(to_in(*p) for p in sc.separation_ft)
     rest = tuple(to_in(*p) for p in sc.rest_ft)
-    box = (0.0, 0.0, tb.GRAPHIC_W_IN, tb.GRAPHIC_H_IN - 2.0)   # keep to the shown 15 in
+    box = (0.0, 0.0, tb.GRAPHIC_W_IN, tb.GRAPHIC_H_IN - 2.0)  # keep to the shown 15 in
     segs = []
     for edge in sc.road_edges_ft:
         pts = [to_in(*p) for p in edge]
@@ -167,7 +187,9 @@ def broadside_drawing(case=None, scale_ft_per_in: float = 10.0,
                 segs.append(c)
     b = _clip(to_in(*sc.grass_boundary_ft[0]), to_in(*sc.grass_boundary_ft[1]), *box)
     return ScaleDrawing(
-        scale_ft_per_in=s, impact_in=tuple(impact_in),
+        label=label,
+        scale_ft_per_in=s,
+        impact_in=tuple(impact_in),
         image_area_pick_in=(tb.GRAPHIC_W_IN, 16.0),
         cg_in=cg,
         heading_tick_in=tuple(tick(cg[i], sc.heading_deg[i]) for i in range(2)),
@@ -177,3 +199,21 @@ def broadside_drawing(case=None, scale_ft_per_in: float = 10.0,
         boundary_in=b,
         background_in=_chain(segs),
     )
+
+
+def __getattr__(name):
+    # masslib 0.1 kept the broadside's drawing here; it is case data and
+    # lives in masslib.cases.session now (old name kept for one release).
+    if name == "broadside_drawing":
+        import warnings
+
+        from masslib.cases import session
+
+        warnings.warn(
+            "masslib.workstation.drawing.broadside_drawing has moved to "
+            "masslib.cases.session.broadside_drawing",
+            DeprecationWarning,
+            stacklevel=2,
+        )
+        return session.broadside_drawing
+    raise AttributeError(f"module 'masslib.workstation.drawing' has no attribute {name!r}")

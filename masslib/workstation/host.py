@@ -20,6 +20,7 @@ shared/notes/devices.md §2.5):
 * a bad packet (unknown command byte, wrong length, value out of range,
   wrong order) gets a long beep and a message and changes nothing.
 """
+
 from __future__ import annotations
 
 import struct
@@ -27,9 +28,16 @@ import tempfile
 from dataclasses import dataclass
 from typing import NamedTuple
 
-from masslib.devices import gdu as gdu_mod
-from masslib.devices.tablet_controller import (
-    BEEP_S, COMMANDS, Beep, TabletController, hexbytes, pack_values, unpack_values)
+from masslib.devices.workstation import gdu as gdu_mod
+from masslib.devices.workstation.tablet_controller import (
+    BEEP_S,
+    COMMANDS,
+    Beep,
+    TabletController,
+    hexbytes,
+    pack_values,
+    unpack_values,
+)
 from masslib.validate import InputError
 from masslib.workstation import execute
 from masslib.workstation.datafile import FIELDS, DataFile
@@ -39,10 +47,24 @@ from masslib.workstation.library import FileLibrary, content_hash, index_line
 MAX_GAP_S = 0.1
 
 #: Every message a rejected packet can produce starts with one of these.
-REJECT_PREFIXES = ("UNKNOWN COMMAND BYTE", "TRUNCATED PACKET", "BAD PACKET LENGTH",
-                   "OUT OF RANGE", "NO FILE OPEN", "FILE", "VEHICLE", "ZONE", "IMPACT POINT",
-                   "SELECT PRE/POST", "NOTHING TO", "MISSING", "EXECUTE FAILED", "NOT SAVED",
-                   "CRASH NEEDS", "IMAGE AREA")
+REJECT_PREFIXES = (
+    "UNKNOWN COMMAND BYTE",
+    "TRUNCATED PACKET",
+    "BAD PACKET LENGTH",
+    "OUT OF RANGE",
+    "NO FILE OPEN",
+    "FILE",
+    "VEHICLE",
+    "ZONE",
+    "IMPACT POINT",
+    "SELECT PRE/POST",
+    "NOTHING TO",
+    "MISSING",
+    "EXECUTE FAILED",
+    "NOT SAVED",
+    "CRASH NEEDS",
+    "IMAGE AREA",
+)
 
 
 class Response(NamedTuple):
@@ -67,7 +89,7 @@ class MassOS:
     library_dir : path-like, optional
         Where files 0–255 live; a new temporary directory when omitted.
     beeps : list, optional
-        Shared list of :class:`~masslib.devices.tablet_controller.Beep`.
+        Shared list of :class:`~masslib.devices.workstation.tablet_controller.Beep`.
     gdu : GDU, optional
         The display; one is created with this O.S. as its source.
     """
@@ -117,7 +139,12 @@ class MassOS:
         out = []
         for i, b in enumerate(bytes(data)):
             t = None if times is None else float(times[i])
-            if self._buf and t is not None and self._buf_t is not None and t - self._buf_t > MAX_GAP_S:
+            if (
+                self._buf
+                and t is not None
+                and self._buf_t is not None
+                and t - self._buf_t > MAX_GAP_S
+            ):
                 out.append(self._reject(bytes(self._buf), "TRUNCATED PACKET (GAP) DROPPED"))
                 self._buf.clear()
             self._buf_t = t
@@ -150,8 +177,10 @@ class MassOS:
             return self._reject(packet, f"UNKNOWN COMMAND BYTE {code:02X}H")
         spec = COMMANDS[code]
         if len(packet) != 1 + spec.payload_len:
-            return self._reject(packet, f"BAD PACKET LENGTH {len(packet) - 1} FOR {code:02X}H "
-                                        f"(NEEDS {spec.payload_len})")
+            return self._reject(
+                packet,
+                f"BAD PACKET LENGTH {len(packet) - 1} FOR {code:02X}H (NEEDS {spec.payload_len})",
+            )
         if self._listing is not None:
             return self._listing_packet(packet)
         armed, self._armed = self._armed, None
@@ -162,8 +191,9 @@ class MassOS:
             return self._reject(packet, f"ZONE BYTE {zone} NOT 1 OR 2")
         for v in values:
             if not spec.lo <= v <= spec.hi:
-                return self._reject(packet, f"OUT OF RANGE: {spec.name.upper()} {v} "
-                                            f"({spec.lo}..{spec.hi})")
+                return self._reject(
+                    packet, f"OUT OF RANGE: {spec.name.upper()} {v} ({spec.lo}..{spec.hi})"
+                )
         if code != 0x2D and self.current is not None:
             self.current.end_polyline()
         if code in (0x44, 0x43, 0x42, 0x41, 0x40):
@@ -192,8 +222,9 @@ class MassOS:
             return self._reject(packet, problem)
         self.dirty = True
         who = (f"V{vehicle}" if vehicle else "") + (f"Z{zone}" if zone else "")
-        return self._ok(packet, f"{who} {FIELDS[code][1].upper()} {' '.join(map(str, values))}"
-                        .strip())
+        return self._ok(
+            packet, f"{who} {FIELDS[code][1].upper()} {' '.join(map(str, values))}".strip()
+        )
 
     # ------------------------------------------------------------------ files
     def _file_command(self, packet: bytes, n: int, confirmed: bool) -> Response:
@@ -240,7 +271,7 @@ class MassOS:
 
     def _show_listing_page(self, packet: bytes) -> Response:
         lst = self._listing
-        page = lst.entries[lst.index:lst.index + 3]
+        page = lst.entries[lst.index : lst.index + 3]
         lst.index += 3
         for line in ["FILE LIBRARY", *page]:
             self.gdu.message(line)
@@ -359,8 +390,9 @@ class Workstation:
         self.beeps: list = []
         self.os = MassOS(library_dir, beeps=self.beeps)
         self.gdu = self.os.gdu
-        self.controller = TabletController(sink=self.os.receive_packet, beeps=self.beeps,
-                                           tablet=tablet)
+        self.controller = TabletController(
+            sink=self.os.receive_packet, beeps=self.beeps, tablet=tablet
+        )
 
     @property
     def packets(self) -> list[bytes]:

@@ -17,6 +17,7 @@ process killed in the middle of a save leaves the previous version intact
 and readable.  The index is rebuilt from the directory whenever it is read,
 so a stale index can never hide a file.
 """
+
 from __future__ import annotations
 
 import hashlib
@@ -35,7 +36,7 @@ CHUNK_BYTES = 4096
 def _write_chunks(fh, data: bytes) -> None:
     """Write ``data`` to an open file in chunks (patched by the crash-safety test)."""
     for i in range(0, len(data), CHUNK_BYTES):
-        fh.write(data[i:i + CHUNK_BYTES])
+        fh.write(data[i : i + CHUNK_BYTES])
 
 
 def atomic_write(path: Path, data: bytes) -> None:
@@ -144,5 +145,7 @@ def index_line(st: dict) -> str:
     """One 32-column library line, e.g. ``001 DATA PRE:-  POST:OK CR:OK``."""
     mark = {"none": "- ", "current": "OK", "stale": "OLD"}
     data = "DATA" if st["data"] else "----"
-    return (f"{st['file']:03d} {data} PRE:{mark[st['pre']]:<3s}POST:{mark[st['post']]:<3s}"
-            f"CR:{mark[st['crash']]}")[:32]
+    return (
+        f"{st['file']:03d} {data} PRE:{mark[st['pre']]:<3s}POST:{mark[st['post']]:<3s}"
+        f"CR:{mark[st['crash']]}"
+    )[:32]

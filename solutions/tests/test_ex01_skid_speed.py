@@ -3,8 +3,9 @@
 Run by the grader (python -m masslib.grading grade), never shipped to trainees.
 Each test is worth @points(n); its docstring is what the feedback shows.
 """
-from masslib import handcalc
+
 from masslib.grading.hidden import expect_part, expect_probe, points
+from masslib.physics import handcalc
 
 EXERCISE = "ex01"
 # hidden calls of the trainee's skid_speed(distance_ft, drag_factor)
@@ -34,5 +35,11 @@ def test_ex01_function(submission):
     """(c) skid_speed() gives the right speed for other skids"""
     cases = PROBES["skid_speed"]
     # either constant is accepted: 0.3 % covers the 0.1 % between 29.94 and 30
-    expect_probe(submission, "skid_speed", [handcalc.skid_speed_mph(d, f) for d, f in cases],
-                 rel_tol=0.003, abs_tol=0.01, what="speed")
+    expect_probe(
+        submission,
+        "skid_speed",
+        [handcalc.skid_speed_mph(d, f) for d, f in cases],
+        rel_tol=0.003,
+        abs_tol=0.01,
+        what="speed",
+    )

@@ -3,6 +3,7 @@
 Run by the grader (python -m masslib.grading grade), never shipped to trainees.
 Each test is worth @points(n); its docstring is what the feedback shows.
 """
+
 from masslib.grading.hidden import expect_part, points
 
 EXERCISE = "ex04"

@@ -3,6 +3,7 @@
 Run by the grader (python -m masslib.grading grade), never shipped to trainees.
 Each test is worth @points(n); its docstring is what the feedback shows.
 """
+
 from masslib.grading.hidden import expect_part, points
 
 EXERCISE = "ex08"
@@ -28,7 +29,7 @@ def test_ex08c(submission):
 
 @points(2)
 def test_ex08d(submission):
-    """(d) the variable of A that the evidence lets you move to a known class (its name as in masslib.classification)"""
+    """(d) the variable of A that the evidence lets you move to a known class (its name as in masslib.physics.classification)"""
     expect_part(submission, "ex08d")
 
 

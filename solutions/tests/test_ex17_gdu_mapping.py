@@ -3,13 +3,20 @@
 Run by the grader (python -m masslib.grading grade), never shipped to trainees.
 Each test is worth @points(n); its docstring is what the feedback shows.
 """
-from masslib.devices import gdu
+
+from masslib.devices.workstation import gdu
 from masslib.grading.hidden import expect_part, expect_probe, points
 
 EXERCISE = "ex17"
 # hidden calls of the trainee's pixel(u, v, cu, cv, mag): corners, a negative offset, x4
-PROBES = {"pixel": [(0.0, 0.0, 1000.0, 750.0, 1), (1999.0, 1499.0, 1000.0, 750.0, 1),
-                    (812.5, 640.3, 735.0, 328.0, 4), (400.0, 1200.0, 580.0, 410.0, 2)]}
+PROBES = {
+    "pixel": [
+        (0.0, 0.0, 1000.0, 750.0, 1),
+        (1999.0, 1499.0, 1000.0, 750.0, 1),
+        (812.5, 640.3, 735.0, 328.0, 4),
+        (400.0, 1200.0, 580.0, 410.0, 2),
+    ]
+}
 
 
 @points(1)

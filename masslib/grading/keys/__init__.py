@@ -4,6 +4,7 @@ A key holds the numbers given to the trainee and the rules that derive the
 accepted answers from ``masslib``; it stores no answer.  :func:`registry`
 finds every key module in this package.
 """
+
 from __future__ import annotations
 
 import importlib

@@ -5,9 +5,10 @@ Vehicle 1, a 3650 lbf sedan (205 in long, 76 in wide), heading 0°; vehicle
 inertias are the uniform-box estimate m(L² + W²)/12 (an assumption, as in
 the lessons).
 """
-from ... import impact
-from ...units import weight_to_mass
-from ...vehicle import box_yaw_inertia
+
+from masslib.physics import impact
+from masslib.physics.vehicle import box_yaw_inertia
+from masslib.units import weight_to_mass
 
 
 def masses(d):
@@ -20,15 +21,22 @@ def inertias(d):
 
 
 def crash(d, *, post_speed_mph=None, weights_as_mass=False, heading_deg=None):
-    """CRASH (masslib.impact.solve_impact) for the case in ``d``."""
+    """CRASH (masslib.physics.impact.solve_impact) for the case in ``d``."""
     m = tuple(d["weight_lbf"]) if weights_as_mass else masses(d)
     return impact.solve_impact(
-        mass=m, yaw_inertia=inertias(d),
+        mass=m,
+        yaw_inertia=inertias(d),
         post_speed_mph=tuple(d["post_speed_mph"]) if post_speed_mph is None else post_speed_mph,
         post_direction_deg=tuple(d["post_direction_deg"]),
         post_yaw_rate_deg_s=tuple(d["post_yaw_rate_deg_s"]),
-        heading_deg=tuple(d["heading_deg"]) if heading_deg is None else heading_deg)
+        heading_deg=tuple(d["heading_deg"]) if heading_deg is None else heading_deg,
+    )
 
 
-CASE = {"weight_lbf": (3650.0, 2480.0), "length_in": (205.0, 176.0), "width_in": (76.0, 68.0),
-        "heading_deg": (0.0, 95.0), "post_yaw_rate_deg_s": (35.0, -80.0)}
+CASE = {
+    "weight_lbf": (3650.0, 2480.0),
+    "length_in": (205.0, 176.0),
+    "width_in": (76.0, 68.0),
+    "heading_deg": (0.0, 95.0),
+    "post_yaw_rate_deg_s": (35.0, -80.0),
+}

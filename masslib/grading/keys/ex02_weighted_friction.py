@@ -4,9 +4,10 @@ Case (invented): after a collision a sedan slid 118 ft to rest, all wheels
 locked: the first 80 ft on wet asphalt (μ = 0.55), the last 38 ft on a
 gravel shoulder (μ = 0.40).
 """
-from ... import handcalc
-from ...units import FT_S_PER_MPH
-from ..spec import Exercise, Hint, Part
+
+from masslib.grading.spec import Exercise, Hint, Part
+from masslib.physics import handcalc
+from masslib.units import FT_S_PER_MPH
 
 DATA = {"mus": (0.55, 0.40), "distances_ft": (80.0, 38.0)}
 
@@ -26,40 +27,81 @@ def _speed(d):
 FT_S = "Your value looks like a speed in ft/s; the question asks for mph (÷ 22/15)."
 
 EXERCISE = Exercise(
-    id="ex02", name="weighted_friction", title="Distance-weighted friction over two surfaces",
-    lesson="hand calculations (chapter V, eq 5-1)", competency="distance-weighted friction",
+    id="ex02",
+    name="weighted_friction",
+    title="Distance-weighted friction over two surfaces",
+    lesson="hand calculations (chapter V, eq 5-1)",
+    competency="distance-weighted friction",
     data=DATA,
     parts=(
-        Part("ex02a", "mu_weighted", "distance-weighted friction coefficient (no unit)", "",
-             _mu, abs_tol=0.002, hints=(
-                 Hint(lambda d: sum(d["mus"]) / 2,
-                      "That is the plain average of the two coefficients. Weight each one by "
-                      "the distance slid on that surface."),
-                 Hint(lambda d: handcalc.weighted_friction(d["mus"], d["distances_ft"][::-1]),
-                      "The weights are swapped: the asphalt coefficient goes with the asphalt "
-                      "distance."),
-             )),
-        Part("ex02b", "separation_speed_mph", "speed at the start of the 118 ft slide in mph",
-             "mph", _speed, rel_tol=0.005, hints=(
-                 Hint(lambda d: _speed(d) * FT_S_PER_MPH, FT_S),
-                 Hint(lambda d: _speed(d) / 2 ** 0.5,
-                      "Eq 5-1 is V = √(2·μ·g·d): it looks like the factor 2 is missing."),
-                 Hint(lambda d: handcalc.separation_speed_mph(d["mus"][0], _total(d)),
-                      "You used the asphalt friction for the whole slide; use the weighted μ."),
-                 Hint(lambda d: handcalc.separation_speed_mph(_mu(d), d["distances_ft"][0]),
-                      "Use the whole slide length (both surfaces)."),
-             )),
-        Part("ex02c", "edge_speed_mph",
-             "speed when the sedan left the asphalt, in mph", "mph",
-             lambda d: handcalc.separation_speed_mph(d["mus"][1], d["distances_ft"][1]),
-             rel_tol=0.005, hints=(
-                 Hint(lambda d: handcalc.separation_speed_mph(d["mus"][0], d["distances_ft"][1]),
-                      "After the edge the sedan slides on gravel: use the gravel μ."),
-                 Hint(lambda d: handcalc.separation_speed_mph(d["mus"][0], d["distances_ft"][0]),
-                      "The speed at the edge is what the gravel slide (38 ft) takes away, "
-                      "not the asphalt slide."),
-                 Hint(lambda d: handcalc.separation_speed_mph(d["mus"][1], d["distances_ft"][1])
-                      * FT_S_PER_MPH, FT_S),
-             )),
+        Part(
+            "ex02a",
+            "mu_weighted",
+            "distance-weighted friction coefficient (no unit)",
+            "",
+            _mu,
+            abs_tol=0.002,
+            hints=(
+                Hint(
+                    lambda d: sum(d["mus"]) / 2,
+                    "That is the plain average of the two coefficients. Weight each one by "
+                    "the distance slid on that surface.",
+                ),
+                Hint(
+                    lambda d: handcalc.weighted_friction(d["mus"], d["distances_ft"][::-1]),
+                    "The weights are swapped: the asphalt coefficient goes with the asphalt "
+                    "distance.",
+                ),
+            ),
+        ),
+        Part(
+            "ex02b",
+            "separation_speed_mph",
+            "speed at the start of the 118 ft slide in mph",
+            "mph",
+            _speed,
+            rel_tol=0.005,
+            hints=(
+                Hint(lambda d: _speed(d) * FT_S_PER_MPH, FT_S),
+                Hint(
+                    lambda d: _speed(d) / 2**0.5,
+                    "Eq 5-1 is V = √(2·μ·g·d): it looks like the factor 2 is missing.",
+                ),
+                Hint(
+                    lambda d: handcalc.separation_speed_mph(d["mus"][0], _total(d)),
+                    "You used the asphalt friction for the whole slide; use the weighted μ.",
+                ),
+                Hint(
+                    lambda d: handcalc.separation_speed_mph(_mu(d), d["distances_ft"][0]),
+                    "Use the whole slide length (both surfaces).",
+                ),
+            ),
+        ),
+        Part(
+            "ex02c",
+            "edge_speed_mph",
+            "speed when the sedan left the asphalt, in mph",
+            "mph",
+            lambda d: handcalc.separation_speed_mph(d["mus"][1], d["distances_ft"][1]),
+            rel_tol=0.005,
+            hints=(
+                Hint(
+                    lambda d: handcalc.separation_speed_mph(d["mus"][0], d["distances_ft"][1]),
+                    "After the edge the sedan slides on gravel: use the gravel μ.",
+                ),
+                Hint(
+                    lambda d: handcalc.separation_speed_mph(d["mus"][0], d["distances_ft"][0]),
+                    "The speed at the edge is what the gravel slide (38 ft) takes away, "
+                    "not the asphalt slide.",
+                ),
+                Hint(
+                    lambda d: (
+                        handcalc.separation_speed_mph(d["mus"][1], d["distances_ft"][1])
+                        * FT_S_PER_MPH
+                    ),
+                    FT_S,
+                ),
+            ),
+        ),
     ),
 )

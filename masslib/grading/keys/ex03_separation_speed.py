@@ -7,18 +7,26 @@ and 56.2 in ahead of the rear axle.  Rolling resistance of the free wheels
 is neglected, so the drag factor is μ times the share of the weight carried
 by the locked wheels (eqs 3-10, 3-11).
 """
-from ... import handcalc
-from ...units import FT_S_PER_MPH
-from ...vehicle import Vehicle
-from ..spec import Exercise, Hint, Part
+
+from masslib.grading.spec import Exercise, Hint, Part
+from masslib.physics import handcalc
+from masslib.physics.vehicle import Vehicle
+from masslib.units import FT_S_PER_MPH
 
 DATA = {"weight_lbf": 2750.0, "a_in": 41.8, "b_in": 56.2, "mu": 0.80, "slide_ft": 64.0}
 
 
 def _vehicle(d):
-    return Vehicle.from_weight(name="compact", weight_lbf=d["weight_lbf"], a_in=d["a_in"],
-                               b_in=d["b_in"], tread_in=56.0, front_bumper_in=80.0,
-                               rear_bumper_in=95.0, width_in=66.0)
+    return Vehicle.from_weight(
+        name="compact",
+        weight_lbf=d["weight_lbf"],
+        a_in=d["a_in"],
+        b_in=d["b_in"],
+        tread_in=56.0,
+        front_bumper_in=80.0,
+        rear_bumper_in=95.0,
+        width_in=66.0,
+    )
 
 
 def _drag(d):
@@ -33,33 +41,65 @@ def _rear_share(d):
     return d["mu"] * (w[2] + w[3]) / v.weight_lbf
 
 
-FULL = ("You used the full μ, as if all four wheels slid. Only the front wheels were locked: "
-        "the drag factor is μ times the share of the weight on the front wheels.")
-SWAP = ("That is μ times the share on the REAR wheels. The front wheels carry b/(a + b) of the "
-        "weight (eq 3-10): the axle farther from the c.g. carries less.")
+FULL = (
+    "You used the full μ, as if all four wheels slid. Only the front wheels were locked: "
+    "the drag factor is μ times the share of the weight on the front wheels."
+)
+SWAP = (
+    "That is μ times the share on the REAR wheels. The front wheels carry b/(a + b) of the "
+    "weight (eq 3-10): the axle farther from the c.g. carries less."
+)
 
 EXERCISE = Exercise(
-    id="ex03", name="separation_speed", title="Separation speed with only the front wheels locked",
+    id="ex03",
+    name="separation_speed",
+    title="Separation speed with only the front wheels locked",
     lesson="hand calculations (eq 5-1) and wheel loads (eqs 3-10, 3-11)",
-    competency="separation speed (eq 5-1)", data=DATA,
+    competency="separation speed (eq 5-1)",
+    data=DATA,
     parts=(
-        Part("ex03a", "drag_factor", "drag factor of the slide (no unit)", "", _drag,
-             abs_tol=0.003, hints=(Hint(lambda d: d["mu"], FULL), Hint(_rear_share, SWAP),
-                                   Hint(lambda d: _drag(d) / 2,
-                                        "Both front wheels were locked, not one."))),
-        Part("ex03b", "separation_speed_mph", "separation speed in mph (eq 5-1)", "mph",
-             lambda d: handcalc.separation_speed_mph(_drag(d), d["slide_ft"]), rel_tol=0.005,
-             hints=(
-                 Hint(lambda d: handcalc.separation_speed_mph(d["mu"], d["slide_ft"]), FULL),
-                 Hint(lambda d: handcalc.separation_speed_mph(_rear_share(d), d["slide_ft"]), SWAP),
-                 Hint(lambda d: handcalc.separation_speed_mph(_drag(d), d["slide_ft"])
-                      * FT_S_PER_MPH, "That looks like ft/s; give mph (÷ 22/15)."),
-             )),
-        Part("ex03c", "all_wheels_speed_mph",
-             "the all-wheels-sliding estimate in mph, as in the chapter V worksheet", "mph",
-             lambda d: handcalc.separation_speed_mph(d["mu"], d["slide_ft"]), rel_tol=0.005,
-             hints=(Hint(lambda d: handcalc.separation_speed_mph(_drag(d), d["slide_ft"]),
-                         "This part asks for the estimate that assumes all four wheels slide "
-                         "at full μ."),)),
+        Part(
+            "ex03a",
+            "drag_factor",
+            "drag factor of the slide (no unit)",
+            "",
+            _drag,
+            abs_tol=0.003,
+            hints=(
+                Hint(lambda d: d["mu"], FULL),
+                Hint(_rear_share, SWAP),
+                Hint(lambda d: _drag(d) / 2, "Both front wheels were locked, not one."),
+            ),
+        ),
+        Part(
+            "ex03b",
+            "separation_speed_mph",
+            "separation speed in mph (eq 5-1)",
+            "mph",
+            lambda d: handcalc.separation_speed_mph(_drag(d), d["slide_ft"]),
+            rel_tol=0.005,
+            hints=(
+                Hint(lambda d: handcalc.separation_speed_mph(d["mu"], d["slide_ft"]), FULL),
+                Hint(lambda d: handcalc.separation_speed_mph(_rear_share(d), d["slide_ft"]), SWAP),
+                Hint(
+                    lambda d: handcalc.separation_speed_mph(_drag(d), d["slide_ft"]) * FT_S_PER_MPH,
+                    "That looks like ft/s; give mph (÷ 22/15).",
+                ),
+            ),
+        ),
+        Part(
+            "ex03c",
+            "all_wheels_speed_mph",
+            "the all-wheels-sliding estimate in mph, as in the chapter V worksheet",
+            "mph",
+            lambda d: handcalc.separation_speed_mph(d["mu"], d["slide_ft"]),
+            rel_tol=0.005,
+            hints=(
+                Hint(
+                    lambda d: handcalc.separation_speed_mph(_drag(d), d["slide_ft"]),
+                    "This part asks for the estimate that assumes all four wheels slide at full μ.",
+                ),
+            ),
+        ),
     ),
 )

@@ -4,21 +4,28 @@ Case (invented): a station wagon weighing 3320 lbf, c.g. 49.5 in behind
 the front axle and 58.3 in ahead of the rear axle, tread 57.8 in, whose
 rear axle was knocked 4° counter-clockwise in the crash (ψ_r = +4°).
 """
+
 import math
 
-from ...units import G_IN_S2, RAD_PER_DEG
-from ...vehicle import Vehicle
-from ..spec import Exercise, Hint, Part
+from masslib.grading.spec import Exercise, Hint, Part
+from masslib.physics.vehicle import Vehicle
+from masslib.units import G_IN_S2, RAD_PER_DEG
 
-DATA = {"weight_lbf": 3320.0, "a_in": 49.5, "b_in": 58.3, "tread_in": 57.8,
-        "rear_steer_deg": 4.0}
+DATA = {"weight_lbf": 3320.0, "a_in": 49.5, "b_in": 58.3, "tread_in": 57.8, "rear_steer_deg": 4.0}
 
 
 def _vehicle(d, rear_steer=None):
     return Vehicle.from_weight(
-        name="wagon", weight_lbf=d["weight_lbf"], a_in=d["a_in"], b_in=d["b_in"],
-        tread_in=d["tread_in"], front_bumper_in=92.0, rear_bumper_in=110.0, width_in=72.0,
-        rear_steer_deg=d["rear_steer_deg"] if rear_steer is None else rear_steer)
+        name="wagon",
+        weight_lbf=d["weight_lbf"],
+        a_in=d["a_in"],
+        b_in=d["b_in"],
+        tread_in=d["tread_in"],
+        front_bumper_in=92.0,
+        rear_bumper_in=110.0,
+        width_in=72.0,
+        rear_steer_deg=d["rear_steer_deg"] if rear_steer is None else rear_steer,
+    )
 
 
 def _loads(d):
@@ -29,53 +36,108 @@ def _polar(d, rear_steer=None):
     return _vehicle(d, rear_steer).wheel_polar()
 
 
-MASS = ("Your value is about 386 times too small: you used the mass (lbf·s²/in) where the "
-        "weight m·g (lbf) belongs.")
+MASS = (
+    "Your value is about 386 times too small: you used the mass (lbf·s²/in) where the "
+    "weight m·g (lbf) belongs."
+)
 AXLE = "That is the load on the whole axle; eq 3-10 gives the load on ONE wheel (divide by 2)."
 
 EXERCISE = Exercise(
-    id="ex04", name="wheel_geometry", title="Normal loads and wheel geometry",
+    id="ex04",
+    name="wheel_geometry",
+    title="Normal loads and wheel geometry",
     lesson="vehicle model (eqs 3-1 … 3-4, 3-10, 3-11)",
-    competency="normal loads and wheel geometry", data=DATA,
+    competency="normal loads and wheel geometry",
+    data=DATA,
     parts=(
-        Part("ex04a", "w_front_lbf", "normal load on one front wheel in lbf (eq 3-10)", "lbf",
-             lambda d: _loads(d)[0], rel_tol=0.002, hints=(
-                 Hint(lambda d: _loads(d)[2],
-                      "You used a where b belongs: the front wheels carry b·mg/(2(a + b)); "
-                      "the axle nearer the c.g. carries more."),
-                 Hint(lambda d: 2 * _loads(d)[0], AXLE),
-                 Hint(lambda d: _loads(d)[0] / G_IN_S2, MASS),
-             )),
-        Part("ex04b", "w_rear_lbf", "normal load on one rear wheel in lbf (eq 3-11)", "lbf",
-             lambda d: _loads(d)[2], rel_tol=0.002, hints=(
-                 Hint(lambda d: _loads(d)[0], "You used b where a belongs (eq 3-11)."),
-                 Hint(lambda d: 2 * _loads(d)[2], AXLE),
-                 Hint(lambda d: _loads(d)[2] / G_IN_S2, MASS),
-             )),
-        Part("ex04c", "r_front_in", "front-wheel radius r_f from the c.g. in inches", "in",
-             lambda d: _polar(d)[0][0], rel_tol=0.002, hints=(
-                 Hint(lambda d: math.hypot(d["a_in"], d["tread_in"]),
-                      "Use half the tread, c/2, for the sideways offset of a wheel."),
-                 Hint(lambda d: d["a_in"] + d["tread_in"] / 2,
-                      "r_f is a distance: √(a² + (c/2)²), not a sum."),
-             )),
-        Part("ex04d", "phi3_deg", "angle φ_3 of the right rear wheel in degrees (eq 3-3)", "deg",
-             lambda d: math.degrees(_polar(d)[1][2]), abs_tol=0.05, hints=(
-                 Hint(lambda d: _polar(d)[1][2], "That looks like radians; give degrees."),
-                 Hint(lambda d: math.degrees(_polar(d, 0.0)[1][2]),
-                      "You left out the rear-axle rotation ψ_r = 4°."),
-                 Hint(lambda d: math.degrees(_polar(d)[1][3]),
-                      "That is φ_4 (eq 3-4, b + (c/2)·sin ψ_r); φ_3 has the minus sign."),
-                 Hint(lambda d: math.degrees(math.atan2(d["tread_in"] / 2 * math.cos(4.0),
-                                                        d["b_in"] - d["tread_in"] / 2
-                                                        * math.sin(4.0))),
-                      "Your calculator took ψ_r = 4 as radians: convert 4° first."),
-             )),
-        Part("ex04e", "r4_in", "radius r_4 of the left rear wheel in inches (eq 3-2)", "in",
-             lambda d: _polar(d)[0][3], rel_tol=0.002, hints=(
-                 Hint(lambda d: _polar(d, 0.0)[0][3], "You left out ψ_r = 4°."),
-                 Hint(lambda d: _polar(d)[0][2], "That is r_3; r_4 uses φ_4."),
-             )),
+        Part(
+            "ex04a",
+            "w_front_lbf",
+            "normal load on one front wheel in lbf (eq 3-10)",
+            "lbf",
+            lambda d: _loads(d)[0],
+            rel_tol=0.002,
+            hints=(
+                Hint(
+                    lambda d: _loads(d)[2],
+                    "You used a where b belongs: the front wheels carry b·mg/(2(a + b)); "
+                    "the axle nearer the c.g. carries more.",
+                ),
+                Hint(lambda d: 2 * _loads(d)[0], AXLE),
+                Hint(lambda d: _loads(d)[0] / G_IN_S2, MASS),
+            ),
+        ),
+        Part(
+            "ex04b",
+            "w_rear_lbf",
+            "normal load on one rear wheel in lbf (eq 3-11)",
+            "lbf",
+            lambda d: _loads(d)[2],
+            rel_tol=0.002,
+            hints=(
+                Hint(lambda d: _loads(d)[0], "You used b where a belongs (eq 3-11)."),
+                Hint(lambda d: 2 * _loads(d)[2], AXLE),
+                Hint(lambda d: _loads(d)[2] / G_IN_S2, MASS),
+            ),
+        ),
+        Part(
+            "ex04c",
+            "r_front_in",
+            "front-wheel radius r_f from the c.g. in inches",
+            "in",
+            lambda d: _polar(d)[0][0],
+            rel_tol=0.002,
+            hints=(
+                Hint(
+                    lambda d: math.hypot(d["a_in"], d["tread_in"]),
+                    "Use half the tread, c/2, for the sideways offset of a wheel.",
+                ),
+                Hint(
+                    lambda d: d["a_in"] + d["tread_in"] / 2,
+                    "r_f is a distance: √(a² + (c/2)²), not a sum.",
+                ),
+            ),
+        ),
+        Part(
+            "ex04d",
+            "phi3_deg",
+            "angle φ_3 of the right rear wheel in degrees (eq 3-3)",
+            "deg",
+            lambda d: math.degrees(_polar(d)[1][2]),
+            abs_tol=0.05,
+            hints=(
+                Hint(lambda d: _polar(d)[1][2], "That looks like radians; give degrees."),
+                Hint(
+                    lambda d: math.degrees(_polar(d, 0.0)[1][2]),
+                    "You left out the rear-axle rotation ψ_r = 4°.",
+                ),
+                Hint(
+                    lambda d: math.degrees(_polar(d)[1][3]),
+                    "That is φ_4 (eq 3-4, b + (c/2)·sin ψ_r); φ_3 has the minus sign.",
+                ),
+                Hint(
+                    lambda d: math.degrees(
+                        math.atan2(
+                            d["tread_in"] / 2 * math.cos(4.0),
+                            d["b_in"] - d["tread_in"] / 2 * math.sin(4.0),
+                        )
+                    ),
+                    "Your calculator took ψ_r = 4 as radians: convert 4° first.",
+                ),
+            ),
+        ),
+        Part(
+            "ex04e",
+            "r4_in",
+            "radius r_4 of the left rear wheel in inches (eq 3-2)",
+            "in",
+            lambda d: _polar(d)[0][3],
+            rel_tol=0.002,
+            hints=(
+                Hint(lambda d: _polar(d, 0.0)[0][3], "You left out ψ_r = 4°."),
+                Hint(lambda d: _polar(d)[0][2], "That is r_3; r_4 uses φ_4."),
+            ),
+        ),
     ),
     extra={"rad_per_deg": RAD_PER_DEG},
 )

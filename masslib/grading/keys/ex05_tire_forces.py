@@ -4,27 +4,43 @@ Case (invented): the right front wheel of a sliding car, free rolling
 (no tractive effort).  Contact-patch velocity ẋ_W = 580 in/s, ẏ_W = 12 in/s
 on the ground axes; wheel heading θ + ψ = 8°; normal load 820 lbf;
 μ = 0.70, C_μ = −0.0003 s/in; cornering stiffness 140 lbf/deg.
-Signs follow masslib.tire: F_L positive toward the wheel's left.
+Signs follow masslib.physics.tire: F_L positive toward the wheel's left.
 """
+
 import math
 
-from ... import tire
-from ...units import RAD_PER_DEG
-from ..spec import Exercise, Hint, Part
+from masslib.grading.spec import Exercise, Hint, Part
+from masslib.physics import tire
+from masslib.units import RAD_PER_DEG
 
-DATA = {"vx_in_s": 580.0, "vy_in_s": 12.0, "wheel_heading_deg": 8.0, "load_lbf": 820.0,
-        "mu": 0.70, "c_mu_s_per_in": -0.0003, "cs_lbf_per_deg": 140.0}
+DATA = {
+    "vx_in_s": 580.0,
+    "vy_in_s": 12.0,
+    "wheel_heading_deg": 8.0,
+    "load_lbf": 820.0,
+    "mu": 0.70,
+    "c_mu_s_per_in": -0.0003,
+    "cs_lbf_per_deg": 140.0,
+}
 
 
 def _forces(d, mu=None, c_mu=None):
-    return tire.tire_forces(d["vx_in_s"], d["vy_in_s"], d["wheel_heading_deg"] * RAD_PER_DEG,
-                            d["load_lbf"], d["mu"] if mu is None else mu,
-                            d["c_mu_s_per_in"] if c_mu is None else c_mu, d["cs_lbf_per_deg"], 0.0)
+    return tire.tire_forces(
+        d["vx_in_s"],
+        d["vy_in_s"],
+        d["wheel_heading_deg"] * RAD_PER_DEG,
+        d["load_lbf"],
+        d["mu"] if mu is None else mu,
+        d["c_mu_s_per_in"] if c_mu is None else c_mu,
+        d["cs_lbf_per_deg"],
+        0.0,
+    )
 
 
 def _mu_s(d):
-    return float(tire.speed_adjusted_mu(d["mu"], d["c_mu_s_per_in"],
-                                        math.hypot(d["vx_in_s"], d["vy_in_s"])))
+    return float(
+        tire.speed_adjusted_mu(d["mu"], d["c_mu_s_per_in"], math.hypot(d["vx_in_s"], d["vy_in_s"]))
+    )
 
 
 def _alpha_deg(d):
@@ -43,49 +59,111 @@ def _printed(d):
 
 
 EXERCISE = Exercise(
-    id="ex05", name="tire_forces", title="Slip angle and lateral tire force",
-    lesson="tire model (eqs 3-12 … 3-22)", competency="slip angle and lateral tire force",
+    id="ex05",
+    name="tire_forces",
+    title="Slip angle and lateral tire force",
+    lesson="tire model (eqs 3-12 … 3-22)",
+    competency="slip angle and lateral tire force",
     data=DATA,
     parts=(
-        Part("ex05a", "slip_angle_deg", "slip angle α in degrees (eqs 3-14, 3-15)", "deg",
-             _alpha_deg, abs_tol=0.02, hints=(
-                 Hint(lambda d: math.radians(_alpha_deg(d)), "That looks like radians; give degrees."),
-                 Hint(lambda d: -_alpha_deg(d),
-                      "Sign: eq 3-14 is α = θ + ψ − γ (wheel heading minus velocity direction)."),
-                 Hint(lambda d: math.degrees(math.atan2(d["vy_in_s"], d["vx_in_s"])),
-                      "That is γ, the direction of the wheel velocity; α is the heading minus γ."),
-             )),
-        Part("ex05b", "mu_s", "speed-adjusted friction μ_s (eq 3-12, no unit)", "", _mu_s,
-             abs_tol=0.002, hints=(
-                 Hint(lambda d: d["mu"], "Eq 3-12 lowers μ with wheel speed: μ_s = μ(1 + C_μ|V_w|)."),
-                 Hint(lambda d: d["mu"] * (1 + d["c_mu_s_per_in"] * math.hypot(
-                     d["vx_in_s"], d["vy_in_s"]) / 17.6),
-                      "C_μ is in s/in: use the wheel speed in in/s, not mph."),
-                 Hint(lambda d: d["mu"] * (1 - d["c_mu_s_per_in"] * math.hypot(
-                     d["vx_in_s"], d["vy_in_s"])), "C_μ is negative: friction falls with speed."),
-             )),
-        Part("ex05c", "beta", "non-dimensional slip β (eq 3-21, no unit)", "", _beta,
-             abs_tol=0.01, hints=(
-                 Hint(lambda d: _beta(d, d["cs_lbf_per_deg"]),
-                      "Degrees vs radians: you multiplied a stiffness per degree by an angle in "
-                      "radians. Use C in lbf/rad with α in rad (or both in degrees)."),
-                 Hint(lambda d: _beta(d) * _mu_s(d) / d["mu"],
-                      "Use the speed-adjusted μ_s of part b in the denominator, not μ."),
-             )),
-        Part("ex05d", "lateral_force_lbf",
-             "lateral force F_L in lbf, positive toward the wheel's left (eq 3-22 corrected)", "lbf",
-             lambda d: _forces(d).lateral_lbf, rel_tol=0.005, abs_tol=1.0, hints=(
-                 Hint(_printed, "You used eq 3-22 as printed (+β³). The cubic term is β³/27 "
-                      "(errata): only then does F_L level off at β = 3."),
-                 Hint(lambda d: -_forces(d).lateral_lbf,
-                      "Sign: the lateral force opposes the wheel's sideways sliding; in masslib "
-                      "F_L is positive toward the wheel's left."),
-                 Hint(lambda d: _mu_s(d) * d["load_lbf"] * math.copysign(1, _beta(d)),
-                      "|β| < 3, so the tire is not saturated: use the cubic of eq 3-22."),
-                 Hint(lambda d: d["cs_lbf_per_deg"] * _alpha_deg(d),
-                      "C·α (eq 3-16) holds only for small slip; here use eq 3-22."),
-                 Hint(lambda d: _forces(d, c_mu=0.0).lateral_lbf,
-                      "Use μ_s from part b (speed-adjusted), not μ."),
-             )),
+        Part(
+            "ex05a",
+            "slip_angle_deg",
+            "slip angle α in degrees (eqs 3-14, 3-15)",
+            "deg",
+            _alpha_deg,
+            abs_tol=0.02,
+            hints=(
+                Hint(
+                    lambda d: math.radians(_alpha_deg(d)), "That looks like radians; give degrees."
+                ),
+                Hint(
+                    lambda d: -_alpha_deg(d),
+                    "Sign: eq 3-14 is α = θ + ψ − γ (wheel heading minus velocity direction).",
+                ),
+                Hint(
+                    lambda d: math.degrees(math.atan2(d["vy_in_s"], d["vx_in_s"])),
+                    "That is γ, the direction of the wheel velocity; α is the heading minus γ.",
+                ),
+            ),
+        ),
+        Part(
+            "ex05b",
+            "mu_s",
+            "speed-adjusted friction μ_s (eq 3-12, no unit)",
+            "",
+            _mu_s,
+            abs_tol=0.002,
+            hints=(
+                Hint(
+                    lambda d: d["mu"], "Eq 3-12 lowers μ with wheel speed: μ_s = μ(1 + C_μ|V_w|)."
+                ),
+                Hint(
+                    lambda d: (
+                        d["mu"]
+                        * (1 + d["c_mu_s_per_in"] * math.hypot(d["vx_in_s"], d["vy_in_s"]) / 17.6)
+                    ),
+                    "C_μ is in s/in: use the wheel speed in in/s, not mph.",
+                ),
+                Hint(
+                    lambda d: (
+                        d["mu"] * (1 - d["c_mu_s_per_in"] * math.hypot(d["vx_in_s"], d["vy_in_s"]))
+                    ),
+                    "C_μ is negative: friction falls with speed.",
+                ),
+            ),
+        ),
+        Part(
+            "ex05c",
+            "beta",
+            "non-dimensional slip β (eq 3-21, no unit)",
+            "",
+            _beta,
+            abs_tol=0.01,
+            hints=(
+                Hint(
+                    lambda d: _beta(d, d["cs_lbf_per_deg"]),
+                    "Degrees vs radians: you multiplied a stiffness per degree by an angle in "
+                    "radians. Use C in lbf/rad with α in rad (or both in degrees).",
+                ),
+                Hint(
+                    lambda d: _beta(d) * _mu_s(d) / d["mu"],
+                    "Use the speed-adjusted μ_s of part b in the denominator, not μ.",
+                ),
+            ),
+        ),
+        Part(
+            "ex05d",
+            "lateral_force_lbf",
+            "lateral force F_L in lbf, positive toward the wheel's left (eq 3-22 corrected)",
+            "lbf",
+            lambda d: _forces(d).lateral_lbf,
+            rel_tol=0.005,
+            abs_tol=1.0,
+            hints=(
+                Hint(
+                    _printed,
+                    "You used eq 3-22 as printed (+β³). The cubic term is β³/27 "
+                    "(errata): only then does F_L level off at β = 3.",
+                ),
+                Hint(
+                    lambda d: -_forces(d).lateral_lbf,
+                    "Sign: the lateral force opposes the wheel's sideways sliding; in masslib "
+                    "F_L is positive toward the wheel's left.",
+                ),
+                Hint(
+                    lambda d: _mu_s(d) * d["load_lbf"] * math.copysign(1, _beta(d)),
+                    "|β| < 3, so the tire is not saturated: use the cubic of eq 3-22.",
+                ),
+                Hint(
+                    lambda d: d["cs_lbf_per_deg"] * _alpha_deg(d),
+                    "C·α (eq 3-16) holds only for small slip; here use eq 3-22.",
+                ),
+                Hint(
+                    lambda d: _forces(d, c_mu=0.0).lateral_lbf,
+                    "Use μ_s from part b (speed-adjusted), not μ.",
+                ),
+            ),
+        ),
     ),
 )

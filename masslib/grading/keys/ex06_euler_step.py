@@ -7,31 +7,55 @@ at 45 mph in the direction 5° while facing 20°, with no yaw rate.  Step
 velocity, so the c.g. acceleration is μ·g against the velocity and (static
 loads balanced about the c.g.) there is no yaw moment.
 """
+
 import math
 from functools import lru_cache
 
-from ... import trajectory
-from ...units import FT_S_PER_MPH, G_FT_S2, IN_PER_FT, RAD_PER_DEG
-from ...vehicle import Vehicle
-from ..spec import Exercise, Hint, Part
+from masslib.grading.spec import Exercise, Hint, Part
+from masslib.physics import trajectory
+from masslib.physics.vehicle import Vehicle
+from masslib.units import FT_S_PER_MPH, G_FT_S2, IN_PER_FT, RAD_PER_DEG
 
-DATA = {"speed_mph": 45.0, "velocity_direction_deg": 5.0, "heading_deg": 20.0, "mu": 0.70,
-        "dt_s": 0.05, "weight_lbf": 3400.0, "a_in": 52.0, "b_in": 57.0, "tread_in": 60.0}
+DATA = {
+    "speed_mph": 45.0,
+    "velocity_direction_deg": 5.0,
+    "heading_deg": 20.0,
+    "mu": 0.70,
+    "dt_s": 0.05,
+    "weight_lbf": 3400.0,
+    "a_in": 52.0,
+    "b_in": 57.0,
+    "tread_in": 60.0,
+}
 
 
 def _vehicle(d):
-    return Vehicle.from_weight(name="sedan", weight_lbf=d["weight_lbf"], a_in=d["a_in"],
-                               b_in=d["b_in"], tread_in=d["tread_in"], front_bumper_in=94.0,
-                               rear_bumper_in=108.0, width_in=74.0)
+    return Vehicle.from_weight(
+        name="sedan",
+        weight_lbf=d["weight_lbf"],
+        a_in=d["a_in"],
+        b_in=d["b_in"],
+        tread_in=d["tread_in"],
+        front_bumper_in=94.0,
+        rear_bumper_in=108.0,
+        width_in=74.0,
+    )
 
 
 @lru_cache(maxsize=4)
 def _traj(key):
     d = dict(key)
-    return trajectory.simulate(_vehicle(d), speed_mph=d["speed_mph"], heading_deg=d["heading_deg"],
-                               velocity_direction_deg=d["velocity_direction_deg"],
-                               tractive_effort_pct=(-100, -100, -100, -100), mu=d["mu"],
-                               c_mu=0.0, dt_s=d["dt_s"], t_end_s=1.0)
+    return trajectory.simulate(
+        _vehicle(d),
+        speed_mph=d["speed_mph"],
+        heading_deg=d["heading_deg"],
+        velocity_direction_deg=d["velocity_direction_deg"],
+        tractive_effort_pct=(-100, -100, -100, -100),
+        mu=d["mu"],
+        c_mu=0.0,
+        dt_s=d["dt_s"],
+        t_end_s=1.0,
+    )
 
 
 def traject(d):
@@ -64,52 +88,106 @@ def _heading_ay(d):
 
 
 NO_G = "Your value is μ times a direction cosine: multiply by g = 32.2 ft/s² for an acceleration."
-HEADING = ("Locked wheels slide against the VELOCITY (5°), not along the heading (20°) the car "
-           "faces.")
+HEADING = (
+    "Locked wheels slide against the VELOCITY (5°), not along the heading (20°) the car faces."
+)
 INCH = "That looks like in/s²; the question asks for ft/s² (÷ 12)."
 
 EXERCISE = Exercise(
-    id="ex06", name="euler_step", title="One Euler step of eq 3-8 by hand, checked against TRAJECT",
-    lesson="TRAJECT (eqs 3-5 … 3-9)", competency="one Euler step of eq 3-8", data=DATA,
+    id="ex06",
+    name="euler_step",
+    title="One Euler step of eq 3-8 by hand, checked against TRAJECT",
+    lesson="TRAJECT (eqs 3-5 … 3-9)",
+    competency="one Euler step of eq 3-8",
+    data=DATA,
     parts=(
-        Part("ex06a", "ax_ft_s2", "x acceleration of the c.g. at t = 0 in ft/s²", "ft/s²", _ax,
-             abs_tol=0.02, hints=(
-                 Hint(lambda d: _ax(d) / G_FT_S2, NO_G), Hint(_heading_ax, HEADING),
-                 Hint(lambda d: _ax(d) * IN_PER_FT, INCH),
-                 Hint(lambda d: -_ax(d), "Sign: friction decelerates; the force points against "
-                      "the motion."),
-             )),
-        Part("ex06b", "ay_ft_s2", "y acceleration of the c.g. at t = 0 in ft/s²", "ft/s²", _ay,
-             abs_tol=0.02, hints=(
-                 Hint(lambda d: _ay(d) / G_FT_S2, NO_G), Hint(_heading_ay, HEADING),
-                 Hint(lambda d: _ay(d) * IN_PER_FT, INCH),
-                 Hint(lambda d: -_ay(d), "Sign: the force points against the motion."),
-             )),
-        Part("ex06c", "u1_ft_s", "x velocity u after one Euler step, ft/s", "ft/s",
-             lambda d: _u0(d) + _ax(d) * d["dt_s"], abs_tol=0.01, hints=(
-                 Hint(_u0, "That is u at t = 0: add a_x·Δt."),
-                 Hint(lambda d: (_u0(d) + _ax(d) * d["dt_s"]) / FT_S_PER_MPH,
-                      "That looks like mph; the question asks for ft/s."),
-                 Hint(lambda d: _u0(d) + _ax(d) * d["dt_s"] * IN_PER_FT, "Mixed units: a in in/s² "
-                      "with u in ft/s."),
-             )),
-        Part("ex06d", "x1_ft", "x position after one Euler step, ft", "ft", _x_euler,
-             abs_tol=0.002, hints=(
-                 Hint(lambda d: (_u0(d) + _ax(d) * d["dt_s"]) * d["dt_s"],
-                      "Explicit Euler moves the position with the OLD velocity u(0)·Δt."),
-                 Hint(lambda d: float(traject(d).x_ft[1]),
-                      "That is TRAJECT's RK4 value; this part asks for your Euler step."),
-                 Hint(lambda d: _x_euler(d) / FT_S_PER_MPH, "Convert 45 mph to ft/s first."),
-             )),
-        Part("ex06e", "rk4_minus_euler_ft",
-             "TRAJECT's x at t = Δt minus your Euler x, in ft", "ft",
-             lambda d: float(traject(d).x_ft[1]) - _x_euler(d), abs_tol=0.0005, hints=(
-                 Hint(lambda d: _x_euler(d) - float(traject(d).x_ft[1]),
-                      "Order: TRAJECT minus Euler."),
-                 Hint(lambda d: float(traject(d).x_ft[1]),
-                      "Subtract your Euler x from TRAJECT's x."),
-             ), generic_hint="Run masslib.trajectory.simulate with dt_s = 0.05 and t_end_s = 1.0, "
-                             "read x_ft[1], and subtract your x1_ft. For constant deceleration "
-                             "the difference is ½·a_x·Δt²."),
+        Part(
+            "ex06a",
+            "ax_ft_s2",
+            "x acceleration of the c.g. at t = 0 in ft/s²",
+            "ft/s²",
+            _ax,
+            abs_tol=0.02,
+            hints=(
+                Hint(lambda d: _ax(d) / G_FT_S2, NO_G),
+                Hint(_heading_ax, HEADING),
+                Hint(lambda d: _ax(d) * IN_PER_FT, INCH),
+                Hint(
+                    lambda d: -_ax(d),
+                    "Sign: friction decelerates; the force points against the motion.",
+                ),
+            ),
+        ),
+        Part(
+            "ex06b",
+            "ay_ft_s2",
+            "y acceleration of the c.g. at t = 0 in ft/s²",
+            "ft/s²",
+            _ay,
+            abs_tol=0.02,
+            hints=(
+                Hint(lambda d: _ay(d) / G_FT_S2, NO_G),
+                Hint(_heading_ay, HEADING),
+                Hint(lambda d: _ay(d) * IN_PER_FT, INCH),
+                Hint(lambda d: -_ay(d), "Sign: the force points against the motion."),
+            ),
+        ),
+        Part(
+            "ex06c",
+            "u1_ft_s",
+            "x velocity u after one Euler step, ft/s",
+            "ft/s",
+            lambda d: _u0(d) + _ax(d) * d["dt_s"],
+            abs_tol=0.01,
+            hints=(
+                Hint(_u0, "That is u at t = 0: add a_x·Δt."),
+                Hint(
+                    lambda d: (_u0(d) + _ax(d) * d["dt_s"]) / FT_S_PER_MPH,
+                    "That looks like mph; the question asks for ft/s.",
+                ),
+                Hint(
+                    lambda d: _u0(d) + _ax(d) * d["dt_s"] * IN_PER_FT,
+                    "Mixed units: a in in/s² with u in ft/s.",
+                ),
+            ),
+        ),
+        Part(
+            "ex06d",
+            "x1_ft",
+            "x position after one Euler step, ft",
+            "ft",
+            _x_euler,
+            abs_tol=0.002,
+            hints=(
+                Hint(
+                    lambda d: (_u0(d) + _ax(d) * d["dt_s"]) * d["dt_s"],
+                    "Explicit Euler moves the position with the OLD velocity u(0)·Δt.",
+                ),
+                Hint(
+                    lambda d: float(traject(d).x_ft[1]),
+                    "That is TRAJECT's RK4 value; this part asks for your Euler step.",
+                ),
+                Hint(lambda d: _x_euler(d) / FT_S_PER_MPH, "Convert 45 mph to ft/s first."),
+            ),
+        ),
+        Part(
+            "ex06e",
+            "rk4_minus_euler_ft",
+            "TRAJECT's x at t = Δt minus your Euler x, in ft",
+            "ft",
+            lambda d: float(traject(d).x_ft[1]) - _x_euler(d),
+            abs_tol=0.0005,
+            hints=(
+                Hint(
+                    lambda d: _x_euler(d) - float(traject(d).x_ft[1]), "Order: TRAJECT minus Euler."
+                ),
+                Hint(
+                    lambda d: float(traject(d).x_ft[1]), "Subtract your Euler x from TRAJECT's x."
+                ),
+            ),
+            generic_hint="Run masslib.physics.trajectory.simulate with dt_s = 0.05 and t_end_s = 1.0, "
+            "read x_ft[1], and subtract your x1_ft. For constant deceleration "
+            "the difference is ½·a_x·Δt².",
+        ),
     ),
 )

@@ -4,11 +4,10 @@ Case: the intersection collision of ``_impact_case`` with separation
 velocities 26 mph at 20° (vehicle 1) and 32 mph at 15° (vehicle 2), yaw
 rates 35 and −80 deg/s, no rotation before impact (Table 4-3).
 """
-import math
 
-from ...units import G_IN_S2, RAD_PER_DEG
-from ..spec import Exercise, Hint, Part
-from . import _impact_case as case
+from masslib.grading.keys import _impact_case as case
+from masslib.grading.spec import Exercise, Hint, Part
+from masslib.units import G_IN_S2, RAD_PER_DEG
 
 DATA = dict(case.CASE, post_speed_mph=(26.0, 32.0), post_direction_deg=(20.0, 15.0))
 
@@ -17,44 +16,95 @@ def _r(d):
     return case.crash(d)
 
 
-SWAPPED = ("Check which heading goes with which vehicle: θ1o = 0° and θ2o = 95°; swapping them "
-           "changes both speeds.")
+SWAPPED = (
+    "Check which heading goes with which vehicle: θ1o = 0° and θ2o = 95°; swapping them "
+    "changes both speeds."
+)
 
 EXERCISE = Exercise(
-    id="ex07", name="impact_speeds", title="Impact speeds by hand (eq 4-11)",
-    lesson="CRASH (eqs 4-1 … 4-13)", competency="impact speeds by hand", data=DATA,
+    id="ex07",
+    name="impact_speeds",
+    title="Impact speeds by hand (eq 4-11)",
+    lesson="CRASH (eqs 4-1 … 4-13)",
+    competency="impact speeds by hand",
+    data=DATA,
     parts=(
-        Part("ex07a", "v1_impact_mph", "impact speed of vehicle 1 in mph", "mph",
-             lambda d: _r(d).impact_speed_mph[0], rel_tol=0.005, hints=(
-                 Hint(lambda d: case.crash(d, heading_deg=(95.0, 0.0)).impact_speed_mph[0], SWAPPED),
-                 Hint(lambda d: _r(d).impact_speed_mph[0] * 17.6,
-                      "That looks like in/s: convert to mph (÷ 17.6)."),
-             ), generic_hint="Resolve the separation velocities into u, v components (in/s), "
-                             "then apply eq 4-11; angles in radians inside sin and cos."),
-        Part("ex07b", "v2_impact_mph", "impact speed of vehicle 2 in mph", "mph",
-             lambda d: _r(d).impact_speed_mph[1], rel_tol=0.005, hints=(
-                 Hint(lambda d: case.crash(d, heading_deg=(95.0, 0.0)).impact_speed_mph[1], SWAPPED),
-                 Hint(lambda d: _r(d).impact_speed_mph[1] * 17.6,
-                      "That looks like in/s: convert to mph (÷ 17.6)."),
-             )),
-        Part("ex07c", "impulse_lbf_s", "magnitude of the force impulse |F̂| in lbf·s (eq 4-12)",
-             "lbf·s", lambda d: _r(d).impulse_lbf_s, rel_tol=0.005, hints=(
-                 Hint(lambda d: case.crash(d, weights_as_mass=True).impulse_lbf_s,
-                      "Weight vs mass: the impulse is m·ΔV with m = W/386.4 lbf·s²/in, not the "
-                      "weight in lbf."),
-                 Hint(lambda d: _r(d).impulse_lbf_s / 17.6,
-                      "Work in in/s with mass in lbf·s²/in: your ΔV seems to be in mph."),
-                 Hint(lambda d: _r(d).impulse_lbf_s / 12.0,
-                      "Mass in lbf·s²/in goes with speeds in in/s, not ft/s."),
-             )),
-        Part("ex07d", "h1_in", "moment arm h_1 of the impulse on vehicle 1 in inches (eq 4-13)",
-             "in", lambda d: _r(d).moment_arm_in[0], rel_tol=0.01, hints=(
-                 Hint(lambda d: _r(d).moment_arm_in[0] / RAD_PER_DEG,
-                      "Degrees vs radians: Ω must be in rad/s in h = I·Ω/|F̂|."),
-                 Hint(lambda d: -_r(d).moment_arm_in[0],
-                      "Sign: h has the sign of the yaw-rate change (counter-clockwise positive)."),
-                 Hint(lambda d: _r(d).moment_arm_in[0] / G_IN_S2,
-                      "Weight vs mass in the yaw inertia: I = m(L² + W²)/12 with m in lbf·s²/in."),
-             )),
+        Part(
+            "ex07a",
+            "v1_impact_mph",
+            "impact speed of vehicle 1 in mph",
+            "mph",
+            lambda d: _r(d).impact_speed_mph[0],
+            rel_tol=0.005,
+            hints=(
+                Hint(lambda d: case.crash(d, heading_deg=(95.0, 0.0)).impact_speed_mph[0], SWAPPED),
+                Hint(
+                    lambda d: _r(d).impact_speed_mph[0] * 17.6,
+                    "That looks like in/s: convert to mph (÷ 17.6).",
+                ),
+            ),
+            generic_hint="Resolve the separation velocities into u, v components (in/s), "
+            "then apply eq 4-11; angles in radians inside sin and cos.",
+        ),
+        Part(
+            "ex07b",
+            "v2_impact_mph",
+            "impact speed of vehicle 2 in mph",
+            "mph",
+            lambda d: _r(d).impact_speed_mph[1],
+            rel_tol=0.005,
+            hints=(
+                Hint(lambda d: case.crash(d, heading_deg=(95.0, 0.0)).impact_speed_mph[1], SWAPPED),
+                Hint(
+                    lambda d: _r(d).impact_speed_mph[1] * 17.6,
+                    "That looks like in/s: convert to mph (÷ 17.6).",
+                ),
+            ),
+        ),
+        Part(
+            "ex07c",
+            "impulse_lbf_s",
+            "magnitude of the force impulse |F̂| in lbf·s (eq 4-12)",
+            "lbf·s",
+            lambda d: _r(d).impulse_lbf_s,
+            rel_tol=0.005,
+            hints=(
+                Hint(
+                    lambda d: case.crash(d, weights_as_mass=True).impulse_lbf_s,
+                    "Weight vs mass: the impulse is m·ΔV with m = W/386.4 lbf·s²/in, not the "
+                    "weight in lbf.",
+                ),
+                Hint(
+                    lambda d: _r(d).impulse_lbf_s / 17.6,
+                    "Work in in/s with mass in lbf·s²/in: your ΔV seems to be in mph.",
+                ),
+                Hint(
+                    lambda d: _r(d).impulse_lbf_s / 12.0,
+                    "Mass in lbf·s²/in goes with speeds in in/s, not ft/s.",
+                ),
+            ),
+        ),
+        Part(
+            "ex07d",
+            "h1_in",
+            "moment arm h_1 of the impulse on vehicle 1 in inches (eq 4-13)",
+            "in",
+            lambda d: _r(d).moment_arm_in[0],
+            rel_tol=0.01,
+            hints=(
+                Hint(
+                    lambda d: _r(d).moment_arm_in[0] / RAD_PER_DEG,
+                    "Degrees vs radians: Ω must be in rad/s in h = I·Ω/|F̂|.",
+                ),
+                Hint(
+                    lambda d: -_r(d).moment_arm_in[0],
+                    "Sign: h has the sign of the yaw-rate change (counter-clockwise positive).",
+                ),
+                Hint(
+                    lambda d: _r(d).moment_arm_in[0] / G_IN_S2,
+                    "Weight vs mass in the yaw inertia: I = m(L² + W²)/12 with m in lbf·s²/in.",
+                ),
+            ),
+        ),
     ),
 )

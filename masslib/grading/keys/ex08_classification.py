@@ -6,8 +6,9 @@ definite unknowns.  A witness says the van was not turning before impact.
 A second crash, a rear-end collision on a straight road (approach
 directions 0° and 1°), tests the collinear limit of eq 4-11.
 """
-from ... import classification, impact
-from ..spec import Exercise, Hint, Part
+
+from masslib.grading.spec import Exercise, Hint, Part
+from masslib.physics import classification, impact
 
 DATA = {
     "classification_a": ("V1_pre", "V2_pre", "Fx", "Fy", "h1", "h2", "omega2_pre"),
@@ -19,8 +20,7 @@ _DUMMY = {"m1": 12.0, "m2": 9.0, "I1": 40000.0, "I2": 30000.0, "F": 1000.0}
 
 
 def _known(unknown, angular=True):
-    names = [n for n in classification.VARIABLES
-             if angular or n not in classification.ANGULAR_ONLY]
+    names = [n for n in classification.VARIABLES if angular or n not in classification.ANGULAR_ONLY]
     return {n: _DUMMY.get(n, 10.0) for n in names if n not in unknown}
 
 
@@ -39,47 +39,100 @@ def _fix(d):
 
 def _rear_end(d):
     try:
-        impact.solve_impact(mass=(10.0, 10.0), yaw_inertia=(4e4, 4e4), post_speed_mph=(20.0, 30.0),
-                            post_direction_deg=(1.0, 2.0), post_yaw_rate_deg_s=(0.0, 0.0),
-                            heading_deg=d["rear_end_heading_deg"])
+        impact.solve_impact(
+            mass=(10.0, 10.0),
+            yaw_inertia=(4e4, 4e4),
+            post_speed_mph=(20.0, 30.0),
+            post_direction_deg=(1.0, 2.0),
+            post_yaw_rate_deg_s=(0.0, 0.0),
+            heading_deg=d["rear_end_heading_deg"],
+        )
     except impact.SingularImpactError:
         return "no"
     return "yes"
 
 
 EXERCISE = Exercise(
-    id="ex08", name="classification", title="Choosing a solvable variable classification",
-    lesson="CRASH (Tables 4-1 … 4-3)", competency="choosing a solvable classification",
+    id="ex08",
+    name="classification",
+    title="Choosing a solvable variable classification",
+    lesson="CRASH (Tables 4-1 … 4-3)",
+    competency="choosing a solvable classification",
     data=DATA,
     parts=(
-        Part("ex08a", "n_variables", "number of variables in eqs 4-6 and 4-10 (Table 4-1)", "",
-             lambda d: len(classification.VARIABLES), kind="integer", hints=(
-                 Hint(lambda d: 18, "Count the impulse as its two components F̂x and F̂y."),
-                 Hint(lambda d: 6, "That is the number of equations; count the variables."),
-             )),
-        Part("ex08b", "n_unknowns_a", "number of definite unknowns in classification A", "",
-             lambda d: _analyze(d["classification_a"]).n_unknowns, kind="integer", hints=(
-                 Hint(lambda d: 6, "Count again: A lists one unknown more than Table 4-3."),
-             )),
-        Part("ex08c", "status_a", "status of classification A with eqs 4-6 and 4-10", "",
-             lambda d: _analyze(d["classification_a"]).status, kind="choice", choices=STATUSES,
-             hints=(Hint(lambda d: "overdetermined",
-                         "Over- means more equations than unknowns; compare 7 with 6."),)),
-        Part("ex08d", "move_to_known", "the variable of A that the evidence lets you move to a "
-             "known class (its name as in masslib.classification)", "", _fix, kind="choice",
-             choices=tuple(DATA["classification_a"]), hints=(
-                 Hint(lambda d: "h2", "There is no evidence for the moment arm; and with h2 known "
-                      "eq 4-10 for the van has no unknown left."),
-                 Hint(lambda d: "h1", "There is no evidence for the moment arm h1."),
-                 Hint(lambda d: "V2_pre", "The impact speeds are what the analysis is for."),
-             )),
-        Part("ex08e", "rear_end_separable", "can eq 4-11 separate the two impact speeds of the "
-             "rear-end crash: \"yes\" or \"no\"", "", _rear_end, kind="choice",
-             choices=("yes", "no"), hints=(
-                 Hint(lambda d: "yes", "Look at the denominator of eq 4-11: sin(θ2o − θ1o)."),)),
-        Part("ex08f", "n_equations_linear", "number of equations when angular momentum is "
-             "neglected (Table 4-2)", "", lambda d: _analyze(
-                 ("V1_pre", "V2_pre", "Fx", "Fy"), angular=False).n_equations, kind="integer",
-             hints=(Hint(lambda d: 6, "Without eq 4-10 only the momentum equations remain."),)),
+        Part(
+            "ex08a",
+            "n_variables",
+            "number of variables in eqs 4-6 and 4-10 (Table 4-1)",
+            "",
+            lambda d: len(classification.VARIABLES),
+            kind="integer",
+            hints=(
+                Hint(lambda d: 18, "Count the impulse as its two components F̂x and F̂y."),
+                Hint(lambda d: 6, "That is the number of equations; count the variables."),
+            ),
+        ),
+        Part(
+            "ex08b",
+            "n_unknowns_a",
+            "number of definite unknowns in classification A",
+            "",
+            lambda d: _analyze(d["classification_a"]).n_unknowns,
+            kind="integer",
+            hints=(Hint(lambda d: 6, "Count again: A lists one unknown more than Table 4-3."),),
+        ),
+        Part(
+            "ex08c",
+            "status_a",
+            "status of classification A with eqs 4-6 and 4-10",
+            "",
+            lambda d: _analyze(d["classification_a"]).status,
+            kind="choice",
+            choices=STATUSES,
+            hints=(
+                Hint(
+                    lambda d: "overdetermined",
+                    "Over- means more equations than unknowns; compare 7 with 6.",
+                ),
+            ),
+        ),
+        Part(
+            "ex08d",
+            "move_to_known",
+            "the variable of A that the evidence lets you move to a "
+            "known class (its name as in masslib.physics.classification)",
+            "",
+            _fix,
+            kind="choice",
+            choices=tuple(DATA["classification_a"]),
+            hints=(
+                Hint(
+                    lambda d: "h2",
+                    "There is no evidence for the moment arm; and with h2 known "
+                    "eq 4-10 for the van has no unknown left.",
+                ),
+                Hint(lambda d: "h1", "There is no evidence for the moment arm h1."),
+                Hint(lambda d: "V2_pre", "The impact speeds are what the analysis is for."),
+            ),
+        ),
+        Part(
+            "ex08e",
+            "rear_end_separable",
+            'can eq 4-11 separate the two impact speeds of the rear-end crash: "yes" or "no"',
+            "",
+            _rear_end,
+            kind="choice",
+            choices=("yes", "no"),
+            hints=(Hint(lambda d: "yes", "Look at the denominator of eq 4-11: sin(θ2o − θ1o)."),),
+        ),
+        Part(
+            "ex08f",
+            "n_equations_linear",
+            "number of equations when angular momentum is neglected (Table 4-2)",
+            "",
+            lambda d: _analyze(("V1_pre", "V2_pre", "Fx", "Fy"), angular=False).n_equations,
+            kind="integer",
+            hints=(Hint(lambda d: 6, "Without eq 4-10 only the momentum equations remain."),),
+        ),
     ),
 )

@@ -5,12 +5,14 @@ vehicle 1 slid 32 ft and vehicle 2 slid 49 ft to rest, all wheels sliding
 (eq 5-1 gives the separation speeds); separation directions 20° and 15°.
 The investigator is unsure whether μ is 0.70 or 0.60.
 """
-from ... import handcalc
-from ..spec import Exercise, Hint, Part
-from . import _impact_case as case
 
-DATA = dict(case.CASE, slide_ft=(32.0, 49.0), post_direction_deg=(20.0, 15.0),
-            mu_high=0.70, mu_low=0.60)
+from masslib.grading.keys import _impact_case as case
+from masslib.grading.spec import Exercise, Hint, Part
+from masslib.physics import handcalc
+
+DATA = dict(
+    case.CASE, slide_ft=(32.0, 49.0), post_direction_deg=(20.0, 15.0), mu_high=0.70, mu_low=0.60
+)
 
 
 def _v1(d, mu):
@@ -24,26 +26,52 @@ def _pct(d):
 
 
 EXERCISE = Exercise(
-    id="ex10", name="mu_sensitivity", title="Sensitivity of the impact speed to μ",
-    lesson="CRASH and hand calculations", competency="sensitivity of impact speed to μ",
+    id="ex10",
+    name="mu_sensitivity",
+    title="Sensitivity of the impact speed to μ",
+    lesson="CRASH and hand calculations",
+    competency="sensitivity of impact speed to μ",
     data=DATA,
     parts=(
-        Part("ex10a", "v1_mu_high_mph", "impact speed of vehicle 1 with μ = 0.70, mph", "mph",
-             lambda d: _v1(d, d["mu_high"]), rel_tol=0.005, hints=(
-                 Hint(lambda d: _v1(d, d["mu_low"]), "That is the μ = 0.60 result."),
-             ), generic_hint="First the separation speeds with eq 5-1 for each car, then eq 4-11."),
-        Part("ex10b", "v1_mu_low_mph", "impact speed of vehicle 1 with μ = 0.60, mph", "mph",
-             lambda d: _v1(d, d["mu_low"]), rel_tol=0.005, hints=(
-                 Hint(lambda d: _v1(d, d["mu_high"]), "That is the μ = 0.70 result."),
-             )),
-        Part("ex10c", "change_pct", "change of that impact speed from μ = 0.70 to 0.60, percent",
-             "percent", _pct, abs_tol=0.1, hints=(
-                 Hint(lambda d: -_pct(d), "Sign: lower friction means lower separation speeds, "
-                      "so a lower impact speed: the change is negative."),
-                 Hint(lambda d: 100.0 * (d["mu_low"] - d["mu_high"]) / d["mu_high"],
-                      "That is the change of μ itself; separation speeds go with √μ and the "
-                      "impact speed follows them."),
-                 Hint(lambda d: _pct(d) / 100.0, "Give percent, not a fraction."),
-             )),
+        Part(
+            "ex10a",
+            "v1_mu_high_mph",
+            "impact speed of vehicle 1 with μ = 0.70, mph",
+            "mph",
+            lambda d: _v1(d, d["mu_high"]),
+            rel_tol=0.005,
+            hints=(Hint(lambda d: _v1(d, d["mu_low"]), "That is the μ = 0.60 result."),),
+            generic_hint="First the separation speeds with eq 5-1 for each car, then eq 4-11.",
+        ),
+        Part(
+            "ex10b",
+            "v1_mu_low_mph",
+            "impact speed of vehicle 1 with μ = 0.60, mph",
+            "mph",
+            lambda d: _v1(d, d["mu_low"]),
+            rel_tol=0.005,
+            hints=(Hint(lambda d: _v1(d, d["mu_high"]), "That is the μ = 0.70 result."),),
+        ),
+        Part(
+            "ex10c",
+            "change_pct",
+            "change of that impact speed from μ = 0.70 to 0.60, percent",
+            "percent",
+            _pct,
+            abs_tol=0.1,
+            hints=(
+                Hint(
+                    lambda d: -_pct(d),
+                    "Sign: lower friction means lower separation speeds, "
+                    "so a lower impact speed: the change is negative.",
+                ),
+                Hint(
+                    lambda d: 100.0 * (d["mu_low"] - d["mu_high"]) / d["mu_high"],
+                    "That is the change of μ itself; separation speeds go with √μ and the "
+                    "impact speed follows them.",
+                ),
+                Hint(lambda d: _pct(d) / 100.0, "Give percent, not a fraction."),
+            ),
+        ),
     ),
 )

@@ -2,8 +2,9 @@
 
 Case (invented): a pickup truck weighing 4260 lbf travelling at 45 mph.
 """
-from ...units import FT_S_PER_MPH, G_FT_S2, IN_S_PER_MPH, mph_to_in_s, weight_to_mass
-from ..spec import Exercise, Hint, Part
+
+from masslib.grading.spec import Exercise, Hint, Part
+from masslib.units import FT_S_PER_MPH, G_FT_S2, IN_S_PER_MPH, mph_to_in_s, weight_to_mass
 
 DATA = {"weight_lbf": 4260.0, "speed_mph": 45.0}
 
@@ -18,34 +19,71 @@ def _ke(d):
 
 
 EXERCISE = Exercise(
-    id="ex12", name="weight_mass", title="Weight versus mass",
-    lesson="units", competency="weight vs mass", data=DATA,
+    id="ex12",
+    name="weight_mass",
+    title="Weight versus mass",
+    lesson="units",
+    competency="weight vs mass",
+    data=DATA,
     parts=(
-        Part("ex12a", "mass", "mass in lbf·s²/in (the unit of Table 5-5)", "lbf·s²/in", _m,
-             rel_tol=0.002, hints=(
-                 Hint(lambda d: d["weight_lbf"] / G_FT_S2,
-                      "You divided by 32.2 ft/s²: that is slugs (lbf·s²/ft). MASS works in "
-                      "inches: divide by 386.4 in/s²."),
-                 Hint(lambda d: d["weight_lbf"] / 9.81, "9.81 is g in m/s²; here g = 386.4 in/s²."),
-                 Hint(lambda d: d["weight_lbf"] * 386.4, "Divide the weight by g; don't multiply."),
-             )),
-        Part("ex12b", "kinetic_energy_ft_lbf", "kinetic energy at 45 mph in ft·lbf", "ft·lbf",
-             _ke, rel_tol=0.005, hints=(
-                 Hint(lambda d: 0.5 * d["weight_lbf"] * (FT_S_PER_MPH * d["speed_mph"]) ** 2,
-                      "Weight vs mass: ½·m·v² needs the mass W/g, not the weight."),
-                 Hint(lambda d: _ke(d) * 12.0, "That is in·lbf; divide by 12 for ft·lbf."),
-                 Hint(lambda d: 0.5 * _m(d) * d["speed_mph"] ** 2,
-                      "Convert the speed to in/s (or use slugs with ft/s) before squaring."),
-                 Hint(lambda d: _m(d) * mph_to_in_s(d["speed_mph"]) ** 2 / 12.0,
-                      "Kinetic energy has a factor ½."),
-             )),
-        Part("ex12c", "momentum_lbf_s", "linear momentum at 45 mph in lbf·s", "lbf·s",
-             lambda d: _m(d) * mph_to_in_s(d["speed_mph"]), rel_tol=0.005, hints=(
-                 Hint(lambda d: d["weight_lbf"] * d["speed_mph"],
-                      "Weight vs mass, and mph: momentum is m·v with m in lbf·s²/in and v in in/s."),
-                 Hint(lambda d: _m(d) * d["speed_mph"], "Convert mph to in/s (× 17.6)."),
-                 Hint(lambda d: d["weight_lbf"] * IN_S_PER_MPH * d["speed_mph"],
-                      "Weight vs mass: divide the weight by 386.4 in/s² first."),
-             )),
+        Part(
+            "ex12a",
+            "mass",
+            "mass in lbf·s²/in (the unit of Table 5-5)",
+            "lbf·s²/in",
+            _m,
+            rel_tol=0.002,
+            hints=(
+                Hint(
+                    lambda d: d["weight_lbf"] / G_FT_S2,
+                    "You divided by 32.2 ft/s²: that is slugs (lbf·s²/ft). MASS works in "
+                    "inches: divide by 386.4 in/s².",
+                ),
+                Hint(lambda d: d["weight_lbf"] / 9.81, "9.81 is g in m/s²; here g = 386.4 in/s²."),
+                Hint(lambda d: d["weight_lbf"] * 386.4, "Divide the weight by g; don't multiply."),
+            ),
+        ),
+        Part(
+            "ex12b",
+            "kinetic_energy_ft_lbf",
+            "kinetic energy at 45 mph in ft·lbf",
+            "ft·lbf",
+            _ke,
+            rel_tol=0.005,
+            hints=(
+                Hint(
+                    lambda d: 0.5 * d["weight_lbf"] * (FT_S_PER_MPH * d["speed_mph"]) ** 2,
+                    "Weight vs mass: ½·m·v² needs the mass W/g, not the weight.",
+                ),
+                Hint(lambda d: _ke(d) * 12.0, "That is in·lbf; divide by 12 for ft·lbf."),
+                Hint(
+                    lambda d: 0.5 * _m(d) * d["speed_mph"] ** 2,
+                    "Convert the speed to in/s (or use slugs with ft/s) before squaring.",
+                ),
+                Hint(
+                    lambda d: _m(d) * mph_to_in_s(d["speed_mph"]) ** 2 / 12.0,
+                    "Kinetic energy has a factor ½.",
+                ),
+            ),
+        ),
+        Part(
+            "ex12c",
+            "momentum_lbf_s",
+            "linear momentum at 45 mph in lbf·s",
+            "lbf·s",
+            lambda d: _m(d) * mph_to_in_s(d["speed_mph"]),
+            rel_tol=0.005,
+            hints=(
+                Hint(
+                    lambda d: d["weight_lbf"] * d["speed_mph"],
+                    "Weight vs mass, and mph: momentum is m·v with m in lbf·s²/in and v in in/s.",
+                ),
+                Hint(lambda d: _m(d) * d["speed_mph"], "Convert mph to in/s (× 17.6)."),
+                Hint(
+                    lambda d: d["weight_lbf"] * IN_S_PER_MPH * d["speed_mph"],
+                    "Weight vs mass: divide the weight by 386.4 in/s² first.",
+                ),
+            ),
+        ),
     ),
 )

@@ -4,14 +4,20 @@ Case (synthetic, invented): a skid-test record with zero-g byte 1Eh and
 one-g byte B4h, and the first six accelerometer bytes after the brake
 signal.  Samples are 5 ms apart; the filter period is T = 0.1 s.
 """
+
 import math
 
-from ... import skid
-from ..spec import Exercise, Hint, Part
+from masslib.grading.spec import Exercise, Hint, Part
+from masslib.skidlab import analysis as skid
 
-DATA = {"zero_g": 0x1E, "one_g": 0xB4, "sample_byte": 0x81,
-        "samples": (0x1E, 0x1E, 0x7E, 0x84, 0x81, 0x83), "sample_interval_s": 0.005,
-        "period_s": 0.1}
+DATA = {
+    "zero_g": 0x1E,
+    "one_g": 0xB4,
+    "sample_byte": 0x81,
+    "samples": (0x1E, 0x1E, 0x7E, 0x84, 0x81, 0x83),
+    "sample_interval_s": 0.005,
+    "period_s": 0.1,
+}
 
 
 def _mu(d, byte=None):
@@ -42,37 +48,79 @@ def _d3_from_zero(d, alpha=skid.FILTER_ALPHA_REPORT):
 
 
 EXERCISE = Exercise(
-    id="ex13", name="accel_filter", title="Accelerometer calibration and the eq 6-12 filter",
-    lesson="skid testing (chapter VI)", competency="accelerometer calibration and eq 6-12 filter",
+    id="ex13",
+    name="accel_filter",
+    title="Accelerometer calibration and the eq 6-12 filter",
+    lesson="skid testing (chapter VI)",
+    competency="accelerometer calibration and eq 6-12 filter",
     data=DATA,
     parts=(
-        Part("ex13a", "mu_sample", "μ for the sample byte 81h (no unit)", "", _mu, abs_tol=0.002,
-             hints=(
-                 Hint(lambda d: _mu(d, 81), "81h is hexadecimal: 8·16 + 1 = 129, not 81."),
-                 Hint(lambda d: d["sample_byte"] / d["one_g"],
-                      "Subtract the zero-g byte from both: μ = (DATA − zero g)/(one g − zero g)."),
-                 Hint(lambda d: (d["sample_byte"] - d["zero_g"]) / d["one_g"],
-                      "The denominator is one g minus zero g."),
-             )),
-        Part("ex13b", "alpha_exact", "the filter constant α = T_s/(T_s + T) (no unit)", "", _alpha,
-             abs_tol=0.0003, hints=(
-                 Hint(lambda d: skid.FILTER_ALPHA_REPORT,
-                      "0.05 is the report's printed 1/20; do the arithmetic: 0.005/0.105."),
-                 Hint(lambda d: d["sample_interval_s"] / d["period_s"],
-                      "The denominator is T_s + T, not T."),
-             )),
-        Part("ex13c", "d3", "filtered value D(3) in counts, with the report's α = 0.05", "counts",
-             _d3, abs_tol=0.01, hints=(
-                 Hint(lambda d: _d3(d, _alpha(d)), "This part asks for the report's α = 0.05."),
-                 Hint(_d3_from_zero, "The filter starts at D(0) = X(0), not at 0."),
-                 Hint(lambda d: float(d["samples"][3]), "That is X(3) unfiltered."),
-             ), generic_hint="D(n) = D(n−1) + α·(X(n) − D(n−1)), D(0) = X(0); convert the hex "
-                             "bytes to numbers first."),
-        Part("ex13d", "corner_hz", "the filter's −3 dB frequency in Hz (T = 0.1 s)", "Hz",
-             _corner_hz, abs_tol=0.1, hints=(
-                 Hint(lambda d: 10.0, "10 Hz is what the report's text claims; compute 1/(2πT)."),
-                 Hint(lambda d: 1.0 / d["period_s"],
-                      "1/T = 10 is an angular frequency in rad/s; divide by 2π for Hz."),
-             )),
+        Part(
+            "ex13a",
+            "mu_sample",
+            "μ for the sample byte 81h (no unit)",
+            "",
+            _mu,
+            abs_tol=0.002,
+            hints=(
+                Hint(lambda d: _mu(d, 81), "81h is hexadecimal: 8·16 + 1 = 129, not 81."),
+                Hint(
+                    lambda d: d["sample_byte"] / d["one_g"],
+                    "Subtract the zero-g byte from both: μ = (DATA − zero g)/(one g − zero g).",
+                ),
+                Hint(
+                    lambda d: (d["sample_byte"] - d["zero_g"]) / d["one_g"],
+                    "The denominator is one g minus zero g.",
+                ),
+            ),
+        ),
+        Part(
+            "ex13b",
+            "alpha_exact",
+            "the filter constant α = T_s/(T_s + T) (no unit)",
+            "",
+            _alpha,
+            abs_tol=0.0003,
+            hints=(
+                Hint(
+                    lambda d: skid.FILTER_ALPHA_REPORT,
+                    "0.05 is the report's printed 1/20; do the arithmetic: 0.005/0.105.",
+                ),
+                Hint(
+                    lambda d: d["sample_interval_s"] / d["period_s"],
+                    "The denominator is T_s + T, not T.",
+                ),
+            ),
+        ),
+        Part(
+            "ex13c",
+            "d3",
+            "filtered value D(3) in counts, with the report's α = 0.05",
+            "counts",
+            _d3,
+            abs_tol=0.01,
+            hints=(
+                Hint(lambda d: _d3(d, _alpha(d)), "This part asks for the report's α = 0.05."),
+                Hint(_d3_from_zero, "The filter starts at D(0) = X(0), not at 0."),
+                Hint(lambda d: float(d["samples"][3]), "That is X(3) unfiltered."),
+            ),
+            generic_hint="D(n) = D(n−1) + α·(X(n) − D(n−1)), D(0) = X(0); convert the hex "
+            "bytes to numbers first.",
+        ),
+        Part(
+            "ex13d",
+            "corner_hz",
+            "the filter's −3 dB frequency in Hz (T = 0.1 s)",
+            "Hz",
+            _corner_hz,
+            abs_tol=0.1,
+            hints=(
+                Hint(lambda d: 10.0, "10 Hz is what the report's text claims; compute 1/(2πT)."),
+                Hint(
+                    lambda d: 1.0 / d["period_s"],
+                    "1/T = 10 is an angular frequency in rad/s; divide by 2π for Hz.",
+                ),
+            ),
+        ),
     ),
 )

@@ -5,20 +5,20 @@ zero g + 96 counts for 2.40 s after the brake signal and zero g after
 (zero g = 0Ah, one g as calibrated = 96h).  The fifth wheel displayed
 38 mph at the brake signal; the display truncates, so the true speed lies
 in 38.00 … 38.99 mph.  The laboratory analysis is
-:func:`masslib.skid.analyze_record`.
+:func:`masslib.skidlab.analysis.analyze_record`.
 """
+
 from functools import lru_cache
 
 import numpy as np
 
-from ... import skid
-from ...devices.accel_physics import FT_PER_PULSE, PULSES_PER_S_PER_MPH
-from ...devices.accel_ram import N_SAMPLES, SAMPLE_INTERVAL_S, SkidTestRecord
-from ...units import FT_S_PER_MPH, G_FT_S2
-from ..spec import Exercise, Hint, Part
+from masslib.devices.skid_logger.accel_physics import FT_PER_PULSE, PULSES_PER_S_PER_MPH
+from masslib.devices.skid_logger.accel_ram import N_SAMPLES, SAMPLE_INTERVAL_S, SkidTestRecord
+from masslib.grading.spec import Exercise, Hint, Part
+from masslib.skidlab import analysis as skid
+from masslib.units import FT_S_PER_MPH, G_FT_S2
 
-DATA = {"zero_g": 0x0A, "one_g": 0x96, "excess_counts": 96, "duration_s": 2.40,
-        "displayed_mph": 38}
+DATA = {"zero_g": 0x0A, "one_g": 0x96, "excess_counts": 96, "duration_s": 2.40, "displayed_mph": 38}
 
 
 def record(d) -> SkidTestRecord:
@@ -31,9 +31,15 @@ def record(d) -> SkidTestRecord:
     decel = v0 / d["duration_s"]
     s = np.where(t < d["duration_s"], v0 * t - 0.5 * decel * t**2, 0.5 * v0 * d["duration_s"])
     pulses = np.floor(s / FT_PER_PULSE).astype(int)
-    return SkidTestRecord(zero_g=d["zero_g"], one_g=d["one_g"], accel=accel,
-                          wheel_raw=((-pulses) & 0xFFFF).astype(np.uint16), wheel_pulses=pulses,
-                          speed_mph=d["displayed_mph"], source="synthetic: exercise 14")
+    return SkidTestRecord(
+        zero_g=d["zero_g"],
+        one_g=d["one_g"],
+        accel=accel,
+        wheel_raw=((-pulses) & 0xFFFF).astype(np.uint16),
+        wheel_pulses=pulses,
+        speed_mph=d["displayed_mph"],
+        source="synthetic: exercise 14",
+    )
 
 
 @lru_cache(maxsize=2)
@@ -50,43 +56,93 @@ def _area(d):
 
 
 EXERCISE = Exercise(
-    id="ex14", name="one_g_recalibration", title="One-g recalibration from the fifth-wheel speed",
-    lesson="skid testing (chapter VI)", competency="one-g recalibration", data=DATA,
+    id="ex14",
+    name="one_g_recalibration",
+    title="One-g recalibration from the fifth-wheel speed",
+    lesson="skid testing (chapter VI)",
+    competency="one-g recalibration",
+    data=DATA,
     parts=(
-        Part("ex14a", "speed_initial_mph",
-             "speed at the brake signal from the calibrated one g, in mph", "mph",
-             lambda d: analysis(d).onset_speed_initial_mph, rel_tol=0.01, hints=(
-                 Hint(lambda d: analysis(d).onset_speed_initial_mph * FT_S_PER_MPH,
-                      "That looks like ft/s; give mph."),
-                 Hint(lambda d: analysis(d).onset_speed_initial_mph
-                      * (d["one_g"] - d["zero_g"]) / d["one_g"],
-                      "Use one g minus zero g as the scale, not one g alone."),
-             ), generic_hint="v = g·∫(DATA − Z)dt/(O − Z): the integral of a constant excess is "
-                             "excess × duration (counts·s); g = 32.2 ft/s²."),
-        Part("ex14b", "one_g_exact",
-             "the one-g level (counts, not rounded) that makes the integral equal the middle of the "
-             "fifth-wheel band, 38.495 mph", "counts", lambda d: analysis(d).one_g_exact,
-             abs_tol=1.0, hints=(
-                 Hint(lambda d: _area(d) * G_FT_S2 / (d["displayed_mph"] * FT_S_PER_MPH)
-                      + d["zero_g"], "The display truncates: the true speed is 38.00 … 38.99 mph; "
-                                     "use the middle, 38.495."),
-                 Hint(lambda d: analysis(d).one_g_exact - d["zero_g"],
-                      "That is O − Z; add the zero-g byte back."),
-             )),
-        Part("ex14c", "one_g_range", "the whole one-g bytes (low, high) that put the integral inside "
-             "the band, as two ints", "counts", lambda d: tuple(analysis(d).one_g_range),
-             kind="vector", length=2, hints=(
-                 Hint(lambda d: tuple(analysis(d).one_g_range)[::-1],
-                      "Order: (low, high). A higher one g gives a lower speed."),
-             ), generic_hint="O = Z + g·A/v for v = 38.99 mph (low end of O) and 38.00 mph (high "
-                             "end); round inwards to whole bytes."),
-        Part("ex14d", "pulses_per_s", "fifth-wheel pulses per second at the displayed 38 mph",
-             "pulses/s", lambda d: d["displayed_mph"] * PULSES_PER_S_PER_MPH, rel_tol=0.002,
-             hints=(
-                 Hint(lambda d: d["displayed_mph"] / PULSES_PER_S_PER_MPH,
-                      "Multiply: mph = pulses/s ÷ 10.3426, so pulses/s = mph × 10.3426."),
-                 Hint(lambda d: d["displayed_mph"] * FT_S_PER_MPH / (FT_PER_PULSE * 12),
-                      "0.14181 is ft per pulse, not in; don't divide by 12 again."),
-             )),
+        Part(
+            "ex14a",
+            "speed_initial_mph",
+            "speed at the brake signal from the calibrated one g, in mph",
+            "mph",
+            lambda d: analysis(d).onset_speed_initial_mph,
+            rel_tol=0.01,
+            hints=(
+                Hint(
+                    lambda d: analysis(d).onset_speed_initial_mph * FT_S_PER_MPH,
+                    "That looks like ft/s; give mph.",
+                ),
+                Hint(
+                    lambda d: (
+                        analysis(d).onset_speed_initial_mph
+                        * (d["one_g"] - d["zero_g"])
+                        / d["one_g"]
+                    ),
+                    "Use one g minus zero g as the scale, not one g alone.",
+                ),
+            ),
+            generic_hint="v = g·∫(DATA − Z)dt/(O − Z): the integral of a constant excess is "
+            "excess × duration (counts·s); g = 32.2 ft/s².",
+        ),
+        Part(
+            "ex14b",
+            "one_g_exact",
+            "the one-g level (counts, not rounded) that makes the integral equal the middle of the "
+            "fifth-wheel band, 38.495 mph",
+            "counts",
+            lambda d: analysis(d).one_g_exact,
+            abs_tol=1.0,
+            hints=(
+                Hint(
+                    lambda d: (
+                        _area(d) * G_FT_S2 / (d["displayed_mph"] * FT_S_PER_MPH) + d["zero_g"]
+                    ),
+                    "The display truncates: the true speed is 38.00 … 38.99 mph; "
+                    "use the middle, 38.495.",
+                ),
+                Hint(
+                    lambda d: analysis(d).one_g_exact - d["zero_g"],
+                    "That is O − Z; add the zero-g byte back.",
+                ),
+            ),
+        ),
+        Part(
+            "ex14c",
+            "one_g_range",
+            "the whole one-g bytes (low, high) that put the integral inside the band, as two ints",
+            "counts",
+            lambda d: tuple(analysis(d).one_g_range),
+            kind="vector",
+            length=2,
+            hints=(
+                Hint(
+                    lambda d: tuple(analysis(d).one_g_range)[::-1],
+                    "Order: (low, high). A higher one g gives a lower speed.",
+                ),
+            ),
+            generic_hint="O = Z + g·A/v for v = 38.99 mph (low end of O) and 38.00 mph (high "
+            "end); round inwards to whole bytes.",
+        ),
+        Part(
+            "ex14d",
+            "pulses_per_s",
+            "fifth-wheel pulses per second at the displayed 38 mph",
+            "pulses/s",
+            lambda d: d["displayed_mph"] * PULSES_PER_S_PER_MPH,
+            rel_tol=0.002,
+            hints=(
+                Hint(
+                    lambda d: d["displayed_mph"] / PULSES_PER_S_PER_MPH,
+                    "Multiply: mph = pulses/s ÷ 10.3426, so pulses/s = mph × 10.3426.",
+                ),
+                Hint(
+                    lambda d: d["displayed_mph"] * FT_S_PER_MPH / (FT_PER_PULSE * 12),
+                    "0.14181 is ft per pulse, not in; don't divide by 12 again.",
+                ),
+            ),
+        ),
     ),
 )

@@ -2,13 +2,16 @@
 
 Case (invented): the tones of one 11-bit frame as heard on the cassette,
 one entry per bit period (3.33 ms): 2400 Hz (8 cycles) or 1200 Hz
-(4 cycles).  Expected values come from :mod:`masslib.devices.tape`.
+(4 cycles).  Expected values come from :mod:`masslib.devices.skid_logger.tape`.
 """
-from ...devices import kcs_decode, tape
-from ..spec import Exercise, Hint, Part
 
-DATA = {"tones_hz": (1200, 2400, 1200, 2400, 2400, 1200, 1200, 2400, 1200, 2400, 2400),
-        "dump_bytes": 3010}
+from masslib.devices.skid_logger import kcs_decode, tape
+from masslib.grading.spec import Exercise, Hint, Part
+
+DATA = {
+    "tones_hz": (1200, 2400, 1200, 2400, 2400, 1200, 1200, 2400, 1200, 2400, 2400),
+    "dump_bytes": 3010,
+}
 
 
 def _bits(d):
@@ -29,30 +32,59 @@ def _msb_first(d):
 
 
 EXERCISE = Exercise(
-    id="ex15", name="tape_byte", title="Decoding a tape byte from its tones",
-    lesson="skid testing: the cassette dump (chapter VI)", competency="decoding a tape byte",
+    id="ex15",
+    name="tape_byte",
+    title="Decoding a tape byte from its tones",
+    lesson="skid testing: the cassette dump (chapter VI)",
+    competency="decoding a tape byte",
     data=DATA,
     parts=(
-        Part("ex15a", "byte_value", "the data byte of the frame (an int, 0 … 255)", "",
-             _byte, kind="integer", hints=(
-                 Hint(_msb_first, "Bit order: KCS sends the least significant bit first."),
-                 Hint(lambda d: 255 - _byte(d), "A mark (2400 Hz) is a 1, a space (1200 Hz) a 0."),
-                 Hint(lambda d: int("".join(str(b) for b in _bits(d)[0:8][::-1]), 2),
-                      "The first bit period is the start bit (always 0): the data are bits 2 … 9."),
-             )),
-        Part("ex15b", "mark_cycles", "number of 2400 Hz cycles in the whole frame (an int)", "",
-             lambda d: 8 * sum(_bits(d)), kind="integer", hints=(
-                 Hint(lambda d: sum(_bits(d)), "Each mark bit lasts 8 cycles of 2400 Hz."),
-                 Hint(lambda d: 4 * sum(_bits(d)), "A mark bit is 8 cycles (2400 Hz for 3.33 ms)."),
-             )),
-        Part("ex15c", "dump_s", "playing time of the 3010-byte dump with a 5 s leader and a 1 s "
-             "trailer, in s", "s", lambda d: tape.tape_duration_s(d["dump_bytes"]), abs_tol=0.2,
-             hints=(
-                 Hint(lambda d: tape.tape_duration_s(d["dump_bytes"], leader_s=0, trailer_s=0),
-                      "Add the 5 s leader and the 1 s trailer."),
-                 Hint(lambda d: 5 + 1 + d["dump_bytes"] * 8 / 300,
-                      "Each byte is 11 bits on tape: start, 8 data, 2 stop."),
-                 Hint(lambda d: 5 + 1 + d["dump_bytes"] * 9 / 300, "There are two stop bits."),
-             )),
+        Part(
+            "ex15a",
+            "byte_value",
+            "the data byte of the frame (an int, 0 … 255)",
+            "",
+            _byte,
+            kind="integer",
+            hints=(
+                Hint(_msb_first, "Bit order: KCS sends the least significant bit first."),
+                Hint(lambda d: 255 - _byte(d), "A mark (2400 Hz) is a 1, a space (1200 Hz) a 0."),
+                Hint(
+                    lambda d: int("".join(str(b) for b in _bits(d)[0:8][::-1]), 2),
+                    "The first bit period is the start bit (always 0): the data are bits 2 … 9.",
+                ),
+            ),
+        ),
+        Part(
+            "ex15b",
+            "mark_cycles",
+            "number of 2400 Hz cycles in the whole frame (an int)",
+            "",
+            lambda d: 8 * sum(_bits(d)),
+            kind="integer",
+            hints=(
+                Hint(lambda d: sum(_bits(d)), "Each mark bit lasts 8 cycles of 2400 Hz."),
+                Hint(lambda d: 4 * sum(_bits(d)), "A mark bit is 8 cycles (2400 Hz for 3.33 ms)."),
+            ),
+        ),
+        Part(
+            "ex15c",
+            "dump_s",
+            "playing time of the 3010-byte dump with a 5 s leader and a 1 s trailer, in s",
+            "s",
+            lambda d: tape.tape_duration_s(d["dump_bytes"]),
+            abs_tol=0.2,
+            hints=(
+                Hint(
+                    lambda d: tape.tape_duration_s(d["dump_bytes"], leader_s=0, trailer_s=0),
+                    "Add the 5 s leader and the 1 s trailer.",
+                ),
+                Hint(
+                    lambda d: 5 + 1 + d["dump_bytes"] * 8 / 300,
+                    "Each byte is 11 bits on tape: start, 8 data, 2 stop.",
+                ),
+                Hint(lambda d: 5 + 1 + d["dump_bytes"] * 9 / 300, "There are two stop bits."),
+            ),
+        ),
     ),
 )

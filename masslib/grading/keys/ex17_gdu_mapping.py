@@ -3,21 +3,29 @@
 Case (invented): a scale drawing with image area A = 10 in at 20 ft/in,
 impact point 58.0 ft right and 41.0 ft up from the tablet origin.  A
 vehicle c.g. is at (15.5, −8.2) ft from the impact point.  Mapping as in
-:mod:`masslib.devices.gdu`: U = (x + X′)·2000/(A·scale), px = floor((U −
+:mod:`masslib.devices.workstation.gdu`: U = (x + X′)·2000/(A·scale), px = floor((U −
 cu)·k·mag) + 128, py = 191 − (floor((V − cv)·k·mag) + 96), k = 256/2000.
 """
+
 from types import SimpleNamespace
 
-from ...devices import gdu
-from ..spec import Exercise, Hint, Part
+from masslib.devices.workstation import gdu
+from masslib.grading.spec import Exercise, Hint, Part
 
-DATA = {"image_area_in": 10.0, "scale_ft_per_in": 20.0, "impact_ft": (58.0, 41.0),
-        "point_ft": (15.5, -8.2)}
+DATA = {
+    "image_area_in": 10.0,
+    "scale_ft_per_in": 20.0,
+    "impact_ft": (58.0, 41.0),
+    "point_ft": (15.5, -8.2),
+}
 
 
 def _pb(d):
-    pb = SimpleNamespace(image_area_in=d["image_area_in"], scale_ft_per_in=d["scale_ft_per_in"],
-                         impact_ft=tuple(d["impact_ft"]))
+    pb = SimpleNamespace(
+        image_area_in=d["image_area_in"],
+        scale_ft_per_in=d["scale_ft_per_in"],
+        impact_ft=tuple(d["impact_ft"]),
+    )
     pb.units_per_ft = gdu.Playback.units_per_ft.fget(pb)
     return pb
 
@@ -39,37 +47,82 @@ def _impact_uv(d):
 
 
 EXERCISE = Exercise(
-    id="ex17", name="gdu_mapping", title="GDU world-to-screen mapping",
-    lesson="the MASS workstation: GDU (chapter V)", competency="GDU world-to-screen mapping",
+    id="ex17",
+    name="gdu_mapping",
+    title="GDU world-to-screen mapping",
+    lesson="the MASS workstation: GDU (chapter V)",
+    competency="GDU world-to-screen mapping",
     data=DATA,
     parts=(
-        Part("ex17a", "units_per_ft", "image units per scene foot", "units/ft",
-             lambda d: _pb(d).units_per_ft, rel_tol=0.001, hints=(
-                 Hint(lambda d: d["image_area_in"] * d["scale_ft_per_in"] / 2000.0,
-                      "Upside down: 2000 units span A·scale feet."),
-                 Hint(lambda d: 2000.0 / d["image_area_in"], "That is units per inch of drawing; "
-                      "divide by the scale too."),
-             )),
-        Part("ex17b", "point_uv", "image units (U, V) of the c.g.", "units", _uv, kind="vector",
-             length=2, abs_tol=0.5, hints=(
-                 Hint(lambda d: tuple(c * _pb(d).units_per_ft for c in d["point_ft"]),
-                      "Positions are relative to the impact point: add the impact point's "
-                      "offset from the tablet origin first."),
-             )),
-        Part("ex17c", "pixel_x1", "pixel (px, py) at ×1, impact point fixed (centre U, V = "
-             "1000, 750), as 2 ints", "px", lambda d: _px(d, 1, (1000.0, 750.0)), kind="vector",
-             length=2, hints=(
-                 Hint(lambda d: (_px(d, 1, (1000.0, 750.0))[0],
-                                 191 - _px(d, 1, (1000.0, 750.0))[1]),
-                      "Screen y runs downward: py = 191 − (…)."),
-                 Hint(lambda d: _px(d, 1, (1000.0, 1000.0)),
-                      "At ×1 the centre is V = 750 (4:3 screen), not 1000."),
-             )),
-        Part("ex17d", "pixel_x2", "pixel (px, py) at ×2 with the impact point at the centre, as 2 "
-             "ints", "px", lambda d: _px(d, 2, _impact_uv(d)), kind="vector", length=2, hints=(
-                 Hint(lambda d: _px(d, 2, (1000.0, 750.0)),
-                      "At ×2 the centre moves to the impact point."),
-                 Hint(lambda d: _px(d, 1, _impact_uv(d)), "Multiply by the magnification, 2."),
-             )),
+        Part(
+            "ex17a",
+            "units_per_ft",
+            "image units per scene foot",
+            "units/ft",
+            lambda d: _pb(d).units_per_ft,
+            rel_tol=0.001,
+            hints=(
+                Hint(
+                    lambda d: d["image_area_in"] * d["scale_ft_per_in"] / 2000.0,
+                    "Upside down: 2000 units span A·scale feet.",
+                ),
+                Hint(
+                    lambda d: 2000.0 / d["image_area_in"],
+                    "That is units per inch of drawing; divide by the scale too.",
+                ),
+            ),
+        ),
+        Part(
+            "ex17b",
+            "point_uv",
+            "image units (U, V) of the c.g.",
+            "units",
+            _uv,
+            kind="vector",
+            length=2,
+            abs_tol=0.5,
+            hints=(
+                Hint(
+                    lambda d: tuple(c * _pb(d).units_per_ft for c in d["point_ft"]),
+                    "Positions are relative to the impact point: add the impact point's "
+                    "offset from the tablet origin first.",
+                ),
+            ),
+        ),
+        Part(
+            "ex17c",
+            "pixel_x1",
+            "pixel (px, py) at ×1, impact point fixed (centre U, V = 1000, 750), as 2 ints",
+            "px",
+            lambda d: _px(d, 1, (1000.0, 750.0)),
+            kind="vector",
+            length=2,
+            hints=(
+                Hint(
+                    lambda d: (_px(d, 1, (1000.0, 750.0))[0], 191 - _px(d, 1, (1000.0, 750.0))[1]),
+                    "Screen y runs downward: py = 191 − (…).",
+                ),
+                Hint(
+                    lambda d: _px(d, 1, (1000.0, 1000.0)),
+                    "At ×1 the centre is V = 750 (4:3 screen), not 1000.",
+                ),
+            ),
+        ),
+        Part(
+            "ex17d",
+            "pixel_x2",
+            "pixel (px, py) at ×2 with the impact point at the centre, as 2 ints",
+            "px",
+            lambda d: _px(d, 2, _impact_uv(d)),
+            kind="vector",
+            length=2,
+            hints=(
+                Hint(
+                    lambda d: _px(d, 2, (1000.0, 750.0)),
+                    "At ×2 the centre moves to the impact point.",
+                ),
+                Hint(lambda d: _px(d, 1, _impact_uv(d)), "Multiply by the magnification, 2."),
+            ),
+        ),
     ),
 )

@@ -1,0 +1,319 @@
+"""Vehicle geometry, mass properties and static wheel loads.
+
+Chapter III of the report (eqs 3-1 … 3-4, 3-10, 3-11) and the data of
+Table 5-5.  All lengths in inches, mass in lbf·s²/in, yaw inertia in
+lbf·s²·in, cornering stiffness in lbf/deg (as Table 5-1 takes it).
+
+Body frame
+----------
+The report's figures put the body y′ axis forward (chapter III footnote)
+while eq 3-9 behaves as if x′ were forward (see the errata).  masslib uses
+one frame throughout: **x′ forward, y′ to the left**, origin at the c.g.
+Wheel order is the report's: 1 right front, 2 left front, 3 right rear,
+4 left rear.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from masslib import validate
+from masslib.units import G_IN_S2, IN_PER_FT, RAD_PER_DEG, mass_to_weight, weight_to_mass
+
+WHEEL_NAMES = ("right front", "left front", "right rear", "left rear")
+WHEEL_LABELS = ("RF", "LF", "RR", "LR")
+
+#: Upper bounds used to catch typing slips (a 10 ft wheelbase is fine, 100 ft is not).
+MAX_LENGTH_IN = 600.0
+MAX_MASS = 500.0  # lbf·s²/in, about 190,000 lbf of weight
+
+
+def box_yaw_inertia(mass, length_in, width_in):
+    """Yaw inertia of a uniform rectangular slab, m(L² + W²)/12, lbf·s²·in.
+
+    The report gives no yaw inertias for the broadside case.  With L the
+    overall length (c.g. to front bumper plus c.g. to rear bumper) and W
+    the width of Table 5-5, this estimate reproduces the published moment
+    arm h1 = −1.23 in and comes within about 1 % of h2 (errata, chapter V).
+    Real cars concentrate mass nearer the middle, so measured inertias are
+    usually smaller; treat this as an assumption and say so.
+    """
+    return mass * (length_in**2 + width_in**2) / 12.0
+
+
+def load_corrected_cornering_stiffness(cs_lbf_per_deg, cs_graph_at_1200_lbf, cs_graph_at_load):
+    """Scale a tabulated cornering stiffness to the actual wheel load.
+
+    The chapter V procedure: a tire table gives the stiffness at 1200 lbf;
+    a stiffness-versus-load graph for the tire type gives the ratio between
+    the stiffness at the actual load and at 1200 lbf; the product is the
+    corrected stiffness.  For the Chevrolet, 127.5 × 155/167 = 118.3 lbf/deg.
+
+    Returns
+    -------
+    (factor, corrected_lbf_per_deg)
+    """
+    cs = validate.positive("cs_lbf_per_deg", cs_lbf_per_deg, "lbf/deg")
+    g1 = validate.positive("cs_graph_at_1200_lbf", cs_graph_at_1200_lbf, "lbf/deg")
+    g2 = validate.positive("cs_graph_at_load", cs_graph_at_load, "lbf/deg")
+    factor = g2 / g1
+    return factor, factor * cs
+
+
+@dataclass(frozen=True)
+class Vehicle:
+    """One vehicle as TRAJECT and CRASH see it (Table 5-5 quantities).
+
+    Parameters
+    ----------
+    name : str
+        Label shown in tables and plots.
+    a_in, b_in : float
+        Distance from the c.g. to the front and to the rear axle, in.
+    tread_in : float
+        Track (tread) width c, in.
+    mass : float
+        Mass, lbf·s²/in (weight in lbf ÷ 386.4).
+    yaw_inertia : float
+        Yaw moment of inertia I_z, lbf·s²·in.
+    front_bumper_in, rear_bumper_in : float
+        Distance from the c.g. to the front and rear bumper, in.
+    width_in : float
+        Overall width, in.
+    cornering_stiffness_lbf_per_deg : tuple of 4 floats
+        Per wheel (RF, LF, RR, LR), lbf/deg.
+    rear_steer_deg : float
+        Rotation of the rear axle about its midpoint, deg (counter-clockwise
+        positive), used to represent damage (eqs 3-2 … 3-4).
+    yaw_inertia_source : str
+        Where ``yaw_inertia`` came from; shown wherever moment arms are.
+    """
+
+    name: str
+    a_in: float
+    b_in: float
+    tread_in: float
+    mass: float
+    yaw_inertia: float
+    front_bumper_in: float
+    rear_bumper_in: float
+    width_in: float
+    cornering_stiffness_lbf_per_deg: tuple = (150.0, 150.0, 150.0, 150.0)
+    rear_steer_deg: float = 0.0
+    yaw_inertia_source: str = "given"
+    _cache: dict = field(default_factory=dict, init=False, repr=False, compare=False)
+
+    def __post_init__(self):
+        set_ = lambda k, v: object.__setattr__(self, k, v)  # noqa: E731
+        set_("a_in", validate.positive("a_in (c.g. to front axle)", self.a_in, "in", MAX_LENGTH_IN))
+        set_("b_in", validate.positive("b_in (c.g. to rear axle)", self.b_in, "in", MAX_LENGTH_IN))
+        set_(
+            "tread_in",
+            validate.positive("tread_in (track width)", self.tread_in, "in", MAX_LENGTH_IN),
+        )
+        set_("mass", validate.positive("mass", self.mass, "lbf·s²/in", MAX_MASS))
+        set_("yaw_inertia", validate.positive("yaw_inertia", self.yaw_inertia, "lbf·s²·in"))
+        set_(
+            "front_bumper_in",
+            validate.positive("front_bumper_in", self.front_bumper_in, "in", MAX_LENGTH_IN),
+        )
+        set_(
+            "rear_bumper_in",
+            validate.positive("rear_bumper_in", self.rear_bumper_in, "in", MAX_LENGTH_IN),
+        )
+        set_("width_in", validate.positive("width_in", self.width_in, "in", MAX_LENGTH_IN))
+        set_(
+            "cornering_stiffness_lbf_per_deg",
+            validate.per_wheel(
+                "cornering_stiffness_lbf_per_deg",
+                self.cornering_stiffness_lbf_per_deg,
+                "lbf/deg",
+                0.0,
+                5000.0,
+                lo_open=True,
+            ),
+        )
+        set_(
+            "rear_steer_deg",
+            validate.in_range("rear_steer_deg", self.rear_steer_deg, "deg", -45.0, 45.0),
+        )
+
+    # ----------------------------------------------------------- constructors
+    @classmethod
+    def from_weight(
+        cls,
+        *,
+        name,
+        weight_lbf,
+        a_in,
+        b_in,
+        tread_in,
+        front_bumper_in,
+        rear_bumper_in,
+        width_in,
+        cornering_stiffness_lbf_per_deg=150.0,
+        yaw_inertia=None,
+        rear_steer_deg=0.0,
+    ):
+        """Build a vehicle from investigator data: weight in lbf, sizes in in.
+
+        ``cornering_stiffness_lbf_per_deg`` may be one value for all four
+        wheels.  When ``yaw_inertia`` (lbf·s²·in) is not known it is estimated
+        with :func:`box_yaw_inertia`, and the vehicle records that.
+        """
+        w = validate.positive("weight_lbf", weight_lbf, "lbf", mass_to_weight(MAX_MASS))
+        return cls.from_mass(
+            name=name,
+            mass=weight_to_mass(w),
+            a_in=a_in,
+            b_in=b_in,
+            tread_in=tread_in,
+            front_bumper_in=front_bumper_in,
+            rear_bumper_in=rear_bumper_in,
+            width_in=width_in,
+            cornering_stiffness_lbf_per_deg=cornering_stiffness_lbf_per_deg,
+            yaw_inertia=yaw_inertia,
+            rear_steer_deg=rear_steer_deg,
+        )
+
+    @classmethod
+    def from_mass(
+        cls,
+        *,
+        name,
+        mass,
+        a_in,
+        b_in,
+        tread_in,
+        front_bumper_in,
+        rear_bumper_in,
+        width_in,
+        cornering_stiffness_lbf_per_deg=150.0,
+        yaw_inertia=None,
+        rear_steer_deg=0.0,
+    ):
+        """As :meth:`from_weight`, with the mass in lbf·s²/in (Table 5-5 gives mass)."""
+        cs = validate.per_wheel(
+            "cornering_stiffness_lbf_per_deg",
+            cornering_stiffness_lbf_per_deg,
+            "lbf/deg",
+            0.0,
+            5000.0,
+            lo_open=True,
+        )
+        source = "given"
+        if yaw_inertia is None:
+            m = validate.positive("mass", mass, "lbf·s²/in", MAX_MASS)
+            length = validate.positive(
+                "front_bumper_in", front_bumper_in, "in"
+            ) + validate.positive("rear_bumper_in", rear_bumper_in, "in")
+            yaw_inertia = box_yaw_inertia(m, length, validate.positive("width_in", width_in, "in"))
+            source = "estimated: uniform box m(L²+W²)/12"
+        return cls(
+            name=name,
+            a_in=a_in,
+            b_in=b_in,
+            tread_in=tread_in,
+            mass=mass,
+            yaw_inertia=yaw_inertia,
+            front_bumper_in=front_bumper_in,
+            rear_bumper_in=rear_bumper_in,
+            width_in=width_in,
+            cornering_stiffness_lbf_per_deg=cs,
+            rear_steer_deg=rear_steer_deg,
+            yaw_inertia_source=source,
+        )
+
+    # ------------------------------------------------------------ quantities
+    @property
+    def weight_lbf(self) -> float:
+        """Weight, lbf (mass × 386.4)."""
+        return mass_to_weight(self.mass)
+
+    @property
+    def wheelbase_in(self) -> float:
+        return self.a_in + self.b_in
+
+    @property
+    def length_in(self) -> float:
+        """Overall length, bumper to bumper, in."""
+        return self.front_bumper_in + self.rear_bumper_in
+
+    @property
+    def normal_loads_lbf(self) -> tuple:
+        """Static wheel loads (RF, LF, RR, LR), lbf: eqs 3-10 and 3-11.
+
+        W1 = W2 = b·m·g / (2(a + b)) on the front wheels and
+        W3 = W4 = a·m·g / (2(a + b)) on the rear; no load transfer (the model
+        has no pitch or roll).
+        """
+        mg = self.mass * G_IN_S2
+        front = self.b_in * mg / (2.0 * self.wheelbase_in)
+        rear = self.a_in * mg / (2.0 * self.wheelbase_in)
+        return (front, front, rear, rear)
+
+    @property
+    def quarter_weight_lbf(self) -> float:
+        """One fourth of the weight, lbf: the chapter V estimate of a tire's load."""
+        return self.weight_lbf / 4.0
+
+    def wheel_positions_in(self) -> np.ndarray:
+        """Contact-patch positions in the body frame (x′ forward, y′ left), in.
+
+        Shape (4, 2), rows RF, LF, RR, LR.  The rear axle is rotated about
+        its midpoint by ``rear_steer_deg`` (eqs 3-2 … 3-4).
+        """
+        if "pos" not in self._cache:
+            half = self.tread_in / 2.0
+            ps = self.rear_steer_deg * RAD_PER_DEG
+            s, c = math.sin(ps), math.cos(ps)
+            self._cache["pos"] = np.array(
+                [
+                    [self.a_in, -half],
+                    [self.a_in, half],
+                    [-self.b_in + half * s, -half * c],
+                    [-self.b_in - half * s, half * c],
+                ]
+            )
+        return self._cache["pos"].copy()
+
+    def wheel_polar(self):
+        """The report's wheel radii r_i (in) and angles φ_i (rad), eqs 3-1 … 3-4.
+
+        Front wheels: r_f = √(a² + (c/2)²), tan φ_f = (c/2)/a.  Rear wheels,
+        with the axle rotated by ψ_r: tan φ_3 = (c/2)cos ψ_r /(b − (c/2)sin ψ_r),
+        tan φ_4 = (c/2)cos ψ_r /(b + (c/2)sin ψ_r), r_i = (c/2)cos ψ_r / sin φ_i.
+        Each φ is measured from the longitudinal axis, as in Fig. 3-1.
+        """
+        half = self.tread_in / 2.0
+        ps = self.rear_steer_deg * RAD_PER_DEG
+        phi_f = math.atan2(half, self.a_in)
+        r_f = math.hypot(self.a_in, half)
+        phi_3 = math.atan2(half * math.cos(ps), self.b_in - half * math.sin(ps))
+        phi_4 = math.atan2(half * math.cos(ps), self.b_in + half * math.sin(ps))
+        r_3 = half * math.cos(ps) / math.sin(phi_3)
+        r_4 = half * math.cos(ps) / math.sin(phi_4)
+        return (r_f, r_f, r_3, r_4), (phi_f, phi_f, phi_3, phi_4)
+
+    def outline_ft(self, x_ft=0.0, y_ft=0.0, heading_deg=0.0) -> np.ndarray:
+        """Body corners on the ground, ft: (4, 2) array, front-right first, counter-clockwise."""
+        f, r, h = self.front_bumper_in, -self.rear_bumper_in, self.width_in / 2.0
+        body = np.array([[f, -h], [f, h], [r, h], [r, -h]]) / IN_PER_FT
+        th = heading_deg * RAD_PER_DEG
+        rot = np.array([[math.cos(th), -math.sin(th)], [math.sin(th), math.cos(th)]])
+        return body @ rot.T + np.array([x_ft, y_ft])
+
+    def describe(self) -> str:
+        """A short multi-line summary in investigator units."""
+        cs = ", ".join(f"{c:.1f}" for c in self.cornering_stiffness_lbf_per_deg)
+        return (
+            f"{self.name}: weight {self.weight_lbf:.0f} lbf (mass {self.mass:.2f} lbf·s²/in), "
+            f"a = {self.a_in:.1f} in, b = {self.b_in:.1f} in, tread {self.tread_in:.1f} in\n"
+            f"  length {self.length_in:.1f} in, width {self.width_in:.1f} in, "
+            f"I_z = {self.yaw_inertia:.0f} lbf·s²·in ({self.yaw_inertia_source})\n"
+            f"  cornering stiffness (RF, LF, RR, LR) {cs} lbf/deg, "
+            f"rear-axle steer {self.rear_steer_deg:g} deg"
+        )

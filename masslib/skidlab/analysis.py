@@ -1,0 +1,580 @@
+"""Skid-test analysis: from the logger's bytes to friction and speed (chapter VI).
+
+The laboratory half of the report's skid-test system, finished.
+
+* μ from a skid length and a speed (eqs 6-1, 6-2): :func:`mu_from_skid`.
+* μ(t) from the accelerometer bytes, μ = (DATA − zero g)/(one g − zero g)
+  (eq 6-11 with the unit's calibration): :func:`mu_series`.
+* The first-order smoothing filter of eq 6-12,
+  D(n) = D(n−1) + α·(X(n) − D(n−1)): :func:`first_order_filter`.  The report
+  prints α = T_s/(T_s + T) = 1/20 = 0.05, but 0.005/0.105 = 0.0476
+  (:func:`filter_alpha_exact`); the default reproduces the report.  With
+  T = 0.1 s the −3 dB point is near 1.6 Hz, not the 10 Hz the text says.
+* Velocity and distance by Simpson integration (scipy.integrate), the
+  one-g recalibration of Tables 6-2/6-3, the energy cross-integration of
+  eqs 6-13/6-14, the fifth-wheel distance with lost-pulse detection:
+  :func:`analyze_record` / :func:`analyze_ram_image`.
+* Site curves, the Fig. 6-33 speed estimate and a measured μ(V) for
+  TRAJECT: :mod:`masslib.skidlab.site` (re-exported here).
+
+Speeds are in mph and distances in ft at the edges; the integration runs in
+ft/s with g = 32.2 ft/s² (:data:`masslib.units.G_FT_S2`).
+
+How good the answers are (measured on the synthetic emulator)
+--------------------------------------------------------------
+* The fifth-wheel band is 1 mph wide, so the best point estimate of the
+  speed at the brake signal, :attr:`SkidAnalysis.single_speed_mph`
+  (display + 0.495), is within 0.5 mph of the truth whenever the truth lies
+  in the band.  Counting whole pulses in a 1 s window can put the truth up
+  to one pulse (0.097 mph) outside the band, hence up to ~0.6 mph off.
+* The recalibration scales the whole record, so the stopping distance
+  carries the same relative error as the speed plus about 1 % from the
+  beam, noise and quantization: within 2 % at the report's 40–45 mph, up to
+  ~4 % at 15 mph (0.5 mph is 3 % of 15 mph).
+* Lightly damped beams (Table 6-1 undamped, A) ring hard when the car stops;
+  with only 0.2 V (10 counts) below zero g the ADC clips at 00h and the
+  integral suffers.  The report used the highest damping (C), as the
+  scripted sessions do.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from typing import NamedTuple
+
+import numpy as np
+from scipy import integrate, signal
+
+from masslib import limits, validate
+from masslib.devices.skid_logger.accel_physics import FT_PER_PULSE, PULSES_PER_S_PER_MPH
+from masslib.devices.skid_logger.accel_ram import SAMPLE_INTERVAL_S, SkidTestRecord, parse_ram_image
+from masslib.units import FT_S_PER_MPH, G_FT_S2, SKID_CONSTANT_EXACT, ft_s_to_mph
+
+#: Eq 6-12 filter constant as the report prints it (1/20).
+FILTER_ALPHA_REPORT = 0.05
+#: Upper end of the fifth-wheel truncation band: true = display + 0 … 0.99 mph.
+TRUNCATION_MPH = 0.99
+
+
+def filter_alpha_exact(
+    sample_interval_s: float = SAMPLE_INTERVAL_S, period_s: float = 0.1
+) -> float:
+    """T_s/(T_s + T) of eq 6-12: 0.005/0.105 = 0.0476 for the report's values."""
+    ts = validate.positive("sample_interval_s", sample_interval_s, "s")
+    t = validate.positive("period_s", period_s, "s")
+    return ts / (ts + t)
+
+
+def first_order_filter(x, alpha: float = FILTER_ALPHA_REPORT) -> np.ndarray:
+    """Eq 6-12: D(n) = D(n−1) + α·(X(n) − D(n−1)), starting at D(0) = X(0).
+
+    Parameters
+    ----------
+    x : array_like
+        Unfiltered samples X(n).
+    alpha : float
+        Filter constant in (0, 1]; 0.05 as printed, 0.0476 exact.
+    """
+    a = validate.in_range("alpha", alpha, "", 0.0, 1.0, lo_open=True)
+    x = np.asarray(x, dtype=float)
+    if x.size == 0:
+        return x.copy()
+    y, _ = signal.lfilter([a], [1.0, a - 1.0], x, zi=[(1.0 - a) * x[0]])
+    return y
+
+
+def mu_from_skid(
+    speed_mph: float, length_ft: float, *, constant: float = SKID_CONSTANT_EXACT
+) -> float:
+    """Average friction from a skid to rest, eq 6-2: μ = v²/(C·s).
+
+    Parameters
+    ----------
+    speed_mph : float
+        Speed at the start of the skid, mph.
+    length_ft : float
+        Skid length, ft.
+    constant : float
+        C = 2g/(22/15)² = 29.94 (exact, g = 32.2 ft/s²); the report rounds to 30.
+        Eq 6-1, μ = V²/(2gs) in ft/s, is the same formula.
+    """
+    v = validate.within("speed_mph", speed_mph, limits.SPEED_MPH)
+    s = validate.positive("length_ft", length_ft, "ft")
+    c = validate.positive("constant", constant, "mph²/ft")
+    return v * v / (c * s)
+
+
+def mu_series(codes, zero_g: float, one_g: float) -> np.ndarray:
+    """μ(t) = (DATA − zero g)/(one g − zero g) for each accelerometer byte."""
+    if not one_g > zero_g:
+        raise validate.InputError(
+            f"one_g = {one_g} must be above zero_g = {zero_g} (ADC counts) to compute μ"
+        )
+    return (np.asarray(codes, dtype=float) - zero_g) / (one_g - zero_g)
+
+
+def moving_average(x, n: int) -> np.ndarray:
+    """Centred moving average over ``n`` samples (no lag; ends use what exists)."""
+    x = np.asarray(x, dtype=float)
+    kernel = np.ones(n)
+    num = np.convolve(x, kernel, mode="same")
+    den = np.convolve(np.ones_like(x), kernel, mode="same")
+    return num / den
+
+
+class ByteRange(NamedTuple):
+    """An inclusive range of one-g calibration bytes (low, high)."""
+
+    low: int
+    high: int
+
+    def hex(self) -> str:
+        """As the report writes it, high first: e.g. "7E - 7B"."""
+        return f"{self.high:02X} - {self.low:02X}"
+
+
+class ValueRange(NamedTuple):
+    """A (low, high) range of a measured value."""
+
+    low: float
+    high: float
+
+    @property
+    def mid(self) -> float:
+        return 0.5 * (self.low + self.high)
+
+
+@dataclass(frozen=True)
+class LostPulseGap:
+    """A stretch where the fifth wheel gave no pulses but the car was moving."""
+
+    t_start_s: float
+    t_end_s: float
+    expected_pulses: float
+
+
+@dataclass
+class SkidAnalysis:
+    """Everything the laboratory gets out of one skid test.
+
+    Attributes
+    ----------
+    t_s : numpy.ndarray
+        Sample times from the brake signal, s.
+    mu_t : numpy.ndarray
+        μ(t), unfiltered, with the recalibrated one g (middle of the range).
+    mu_t_filtered : numpy.ndarray
+        The same through eq 6-12 with ``filter_alpha``.
+    mu_t_initial : numpy.ndarray or None
+        μ(t) with the calibration stored in the field (None if one g ≤ zero g).
+    speed_mph_t, distance_ft_t : numpy.ndarray
+        Velocity and distance since the brake signal (single and double
+        integration, unfiltered, recalibrated).
+    wheel_distance_ft_t : numpy.ndarray
+        Fifth-wheel distance since the brake signal.
+    recorded_speed_mph : int
+        Fifth-wheel speed at the brake signal (displayed, truncated).
+    initial_one_g, zero_g : int
+    one_g_range : ByteRange
+        Lowest and highest one-g byte whose integral gives a speed within
+        the display's truncation band.
+    one_g_exact : float
+        The (non-integer) one g that gives the middle of the band.
+    onset_speed_mph : ValueRange
+        Speeds at the brake signal given by the one-g range.
+    onset_speed_initial_mph : float or None
+        The same with the field calibration (what does not match).
+    distance_ft : float
+        Stopping distance by double integration at ``one_g_exact``.
+    distance_range_ft : ValueRange
+        The same over the one-g range (Table 6-2 row 8).
+    distance_filtered_ft : float
+        Double integration of the filtered data (shows the filter's lag).
+    energy_speed_mph : float
+        Eq 6-14 with the double-integration distance (cross-check).
+    single_speed_mph : float
+        The single integral at ``one_g_exact`` (what eq 6-14 must reproduce).
+    wheel_distance_ft : float
+        Fifth-wheel distance (Table 6-2 row 5).
+    wheel_energy_speed_mph : ValueRange
+        Eq 6-14 with the fifth-wheel distance over the one-g range (row 7).
+    skid_length_ft : float or None
+        Measured skid-mark length, if given (row 6).
+    lost_pulse_gaps : list of LostPulseGap
+    lost_pulses_estimate : float
+        (double-integration − fifth-wheel distance) in pulses, if positive.
+    stop_index : int
+        Last sample of the skid (the car has stopped after it).
+    complete : bool
+        False if the car was still moving at the end of the record.
+    warnings : list of str
+    source : str
+    """
+
+    t_s: np.ndarray
+    mu_t: np.ndarray
+    mu_t_filtered: np.ndarray
+    mu_t_initial: object
+    speed_mph_t: np.ndarray
+    distance_ft_t: np.ndarray
+    wheel_distance_ft_t: np.ndarray
+    recorded_speed_mph: float
+    initial_one_g: int
+    zero_g: int
+    one_g_range: ByteRange
+    one_g_exact: float
+    onset_speed_mph: ValueRange
+    onset_speed_initial_mph: object
+    distance_ft: float
+    distance_range_ft: ValueRange
+    distance_filtered_ft: float
+    energy_speed_mph: float
+    single_speed_mph: float
+    wheel_distance_ft: float
+    wheel_energy_speed_mph: ValueRange
+    skid_length_ft: object
+    lost_pulse_gaps: list
+    lost_pulses_estimate: float
+    stop_index: int
+    complete: bool
+    filter_alpha: float
+    warnings: list = field(default_factory=list)
+    source: str = "tape"
+    label: str = ""
+
+    def table(self) -> list:
+        """The Table 6-2 column for this test: a list of (row, text) pairs."""
+        skid = "—" if self.skid_length_ft is None else f"{self.skid_length_ft:.1f} FT"
+        return [
+            ("1. Initial Velocity (5th-wh)", f"{self.recorded_speed_mph:g} MPH"),
+            ("2. Initial Calibration Value", f"{self.initial_one_g:02X}"),
+            ("3. Calibration Range Adjust", self.one_g_range.hex()),
+            (
+                "4. Velocity Range Using Calib. Range",
+                f"{self.onset_speed_mph.low:.2f}-{self.onset_speed_mph.high:.2f} MPH",
+            ),
+            ("5. Fifth-Wheel Distance", f"{self.wheel_distance_ft:.1f} FT"),
+            ("6. Skid Length Measurement", skid),
+            (
+                "7. Initial Velocity Using 5th-Wheel Energy",
+                f"{self.wheel_energy_speed_mph.low:.2f}-{self.wheel_energy_speed_mph.high:.2f} MPH",
+            ),
+            (
+                "8. Calculated Distance Using Double Integration",
+                f"{self.distance_range_ft.low:.1f}-{self.distance_range_ft.high:.1f} FT",
+            ),
+        ]
+
+    def as_dict(self) -> dict:
+        """Plain-number summary (JSON-ready)."""
+        return {
+            "label": self.label,
+            "source": self.source,
+            "recorded_speed_mph": self.recorded_speed_mph,
+            "zero_g": self.zero_g,
+            "initial_one_g": self.initial_one_g,
+            "one_g_range": [self.one_g_range.low, self.one_g_range.high],
+            "one_g_exact": round(self.one_g_exact, 3),
+            "onset_speed_mph": [
+                round(self.onset_speed_mph.low, 3),
+                round(self.onset_speed_mph.high, 3),
+            ],
+            "onset_speed_initial_mph": (
+                None
+                if self.onset_speed_initial_mph is None
+                else round(self.onset_speed_initial_mph, 3)
+            ),
+            "distance_ft": round(self.distance_ft, 2),
+            "distance_range_ft": [
+                round(self.distance_range_ft.low, 2),
+                round(self.distance_range_ft.high, 2),
+            ],
+            "distance_filtered_ft": round(self.distance_filtered_ft, 2),
+            "energy_speed_mph": round(self.energy_speed_mph, 3),
+            "single_speed_mph": round(self.single_speed_mph, 3),
+            "wheel_distance_ft": round(self.wheel_distance_ft, 2),
+            "wheel_energy_speed_mph": [
+                round(self.wheel_energy_speed_mph.low, 3),
+                round(self.wheel_energy_speed_mph.high, 3),
+            ],
+            "skid_length_ft": self.skid_length_ft,
+            "lost_pulses_estimate": round(self.lost_pulses_estimate, 1),
+            "lost_pulse_gaps": len(self.lost_pulse_gaps),
+            "stop_time_s": round(float(self.t_s[self.stop_index]), 3),
+            "complete": self.complete,
+            "filter_alpha": self.filter_alpha,
+            "warnings": list(self.warnings),
+        }
+
+    def speed_distance(self):
+        """(speed_mph, distance_to_stop_ft): this test's Fig. 6-32 curve.
+
+        Speed is made non-increasing first (noise can make it wobble), so the
+        curve is single-valued; the origin is where the car stopped.
+        """
+        end = self.stop_index + 1
+        v = np.minimum.accumulate(np.maximum(self.speed_mph_t[:end], 0.0))
+        remaining = self.distance_ft - self.distance_ft_t[:end]
+        return v, np.maximum(remaining, 0.0)
+
+
+def _cumsimpson(y, dt):
+    if y.size < 3:
+        return np.concatenate([[0.0], np.cumsum(0.5 * (y[1:] + y[:-1]) * dt)])
+    return integrate.cumulative_simpson(y, dx=dt, initial=0.0)
+
+
+def _simpson(y, dt):
+    return float(integrate.simpson(y, dx=dt)) if y.size >= 3 else float(np.trapezoid(y, dx=dt))
+
+
+def analyze_record(
+    record: SkidTestRecord,
+    *,
+    recorded_speed_mph=None,
+    filter_alpha: float = FILTER_ALPHA_REPORT,
+    skid_length_ft=None,
+    tail_s: float = 0.5,
+    label: str = "",
+) -> SkidAnalysis:
+    """Analyse one skid test: recalibrate one g, integrate, cross-check.
+
+    Parameters
+    ----------
+    record : SkidTestRecord
+        From :func:`masslib.devices.skid_logger.tape.read_tape` or
+        :func:`masslib.devices.skid_logger.accel_ram.parse_ram_image`.
+    recorded_speed_mph : float, optional
+        Fifth-wheel speed displayed at the brake signal; defaults to the
+        record's speed fields (8BBCh–8BBFh).  True speed = this + 0 … 0.99.
+    filter_alpha : float
+        Eq 6-12 constant for the filtered series (0.05 report, 0.0476 exact).
+    skid_length_ft : float, optional
+        Measured skid-mark length, shown in the table and nowhere else.
+    tail_s : float
+        Seconds integrated past the detected stop, so the beam's ringing and
+        the filter's lag are included in full.
+    label : str
+
+    Returns
+    -------
+    SkidAnalysis
+
+    Notes
+    -----
+    The recalibration (the report's procedure behind Tables 6-2 and 6-3):
+    the single integral g·∫(DATA − Z)/(O − Z) dt from the brake signal to
+    rest is the speed at the brake signal.  It is inversely proportional to
+    O − Z, so the one-g bytes O that put it inside the fifth-wheel band
+    [display, display + 0.99] mph form a range.  Integration is Simpson's
+    rule on the 5 ms samples, as in the report.
+    """
+    speed = record.speed_mph if recorded_speed_mph is None else recorded_speed_mph
+    speed = validate.in_range("recorded_speed_mph", speed, "mph", 1.0, 200.0)
+    alpha = validate.in_range("filter_alpha", filter_alpha, "", 0.0, 1.0, lo_open=True)
+    if skid_length_ft is not None:
+        skid_length_ft = validate.positive("skid_length_ft", skid_length_ft, "ft")
+    dt = SAMPLE_INTERVAL_S
+    g = G_FT_S2
+    warnings = list(record.warnings)
+    z = int(record.zero_g)
+    excess = record.accel.astype(float) - z  # counts above zero g
+    n = excess.size
+    t = np.arange(n) * dt
+
+    # Where the car stopped: last sample where the 50 ms average is above
+    # 20 % of its peak.
+    smooth = moving_average(excess, 10)
+    peak = float(smooth.max())
+    if not peak > 0.0:
+        raise validate.InputError(
+            "the accelerometer record shows no deceleration; "
+            "nothing to analyse (zero g above every sample?)"
+        )
+    above = np.flatnonzero(smooth > 0.2 * peak)
+    stop = int(above[-1])
+    complete = stop < n - 20
+    if not complete:
+        warnings.append(
+            "the skid outlasted the 5 s record: the integral misses the end "
+            "of the skid, so speeds and distances are too low"
+        )
+    end = min(n, stop + 1 + int(round(tail_s / dt)))
+
+    area = _simpson(excess[:end], dt)  # counts·s
+    k_ft_s = g * area  # speed at the brake (ft/s) times (O − Z)
+
+    def onset_mph(one):
+        return ft_s_to_mph(k_ft_s / (one - z))
+
+    lo_band, hi_band = speed, speed + TRUNCATION_MPH
+    c_lo = math.ceil(k_ft_s / (hi_band * FT_S_PER_MPH) + z - 1e-9)
+    c_hi = math.floor(k_ft_s / (lo_band * FT_S_PER_MPH) + z + 1e-9)
+    exact = k_ft_s / ((speed + 0.5 * TRUNCATION_MPH) * FT_S_PER_MPH) + z
+    if c_lo > c_hi:
+        c_lo = c_hi = int(round(exact))
+        warnings.append(
+            "no whole one-g byte puts the integral inside the fifth-wheel band; "
+            f"using the nearest, {c_lo:02X}h"
+        )
+    if c_lo <= z or c_hi > 255:
+        warnings.append(
+            f"recalibrated one g {c_lo:02X}h–{c_hi:02X}h is outside the ADC range "
+            "or below zero g: the record is implausible"
+        )
+        c_lo = max(c_lo, z + 1)
+        c_hi = max(c_hi, c_lo)
+
+    def integrate_at(one, series):
+        a = g * series[:end] / (one - z)  # ft/s²
+        v0 = g * _simpson(series[:end], dt) / (one - z)
+        v = v0 - _cumsimpson(a, dt)
+        s = _cumsimpson(v, dt)
+        return a, v, s, v0
+
+    a_mid, v_mid, s_mid, v0_mid = integrate_at(exact, excess)
+    dist = float(s_mid[-1])
+    d_hi = float(integrate_at(c_lo, excess)[2][-1])
+    d_lo = float(integrate_at(c_hi, excess)[2][-1])
+    filtered = first_order_filter(excess, alpha)
+    dist_filtered = float(integrate_at(exact, filtered)[2][-1])
+
+    # Eqs 6-13/6-14: v = sqrt(2 ∫ a ds), with the double-integration distance.
+    energy = math.sqrt(max(2.0 * float(integrate.simpson(a_mid, x=s_mid)), 0.0))
+
+    # Fifth wheel.
+    pulses = record.wheel_pulses.astype(float)
+    wheel_s = pulses * FT_PER_PULSE
+    wheel_d = float(wheel_s[-1])
+
+    def wheel_energy(one):
+        a = g * excess[:end] / (one - z)
+        return ft_s_to_mph(math.sqrt(max(2.0 * float(integrate.simpson(a, x=wheel_s[:end])), 0.0)))
+
+    we = sorted((wheel_energy(c_lo), wheel_energy(c_hi)))
+    gaps = _lost_pulse_gaps(pulses, np.maximum(v_mid, 0.0), dt)
+    shortfall = (dist - wheel_d) / FT_PER_PULSE
+    lost = shortfall if shortfall > 0.03 * max(dist, 1.0) / FT_PER_PULSE else 0.0
+    if gaps or lost:
+        warnings.append(
+            f"fifth wheel lost pulses: {len(gaps)} gap(s) with no pulses while "
+            f"moving; about {max(lost, 0.0):.0f} pulses short of the double "
+            "integration (wheel bounce)"
+        )
+
+    full = np.zeros(n)
+    full[:end] = v_mid
+    dist_t = np.full(n, dist)
+    dist_t[:end] = s_mid
+    mu_t = excess / (exact - z)
+    mu_init = excess / (record.one_g - z) if record.one_g > z else None
+    return SkidAnalysis(
+        t_s=t,
+        mu_t=mu_t,
+        mu_t_filtered=filtered / (exact - z),
+        mu_t_initial=mu_init,
+        speed_mph_t=ft_s_to_mph(full),
+        distance_ft_t=dist_t,
+        wheel_distance_ft_t=wheel_s,
+        recorded_speed_mph=speed,
+        initial_one_g=int(record.one_g),
+        zero_g=z,
+        one_g_range=ByteRange(c_lo, c_hi),
+        one_g_exact=float(exact),
+        onset_speed_mph=ValueRange(onset_mph(c_hi), onset_mph(c_lo)),
+        onset_speed_initial_mph=onset_mph(record.one_g) if record.one_g > z else None,
+        distance_ft=dist,
+        distance_range_ft=ValueRange(d_lo, d_hi),
+        distance_filtered_ft=dist_filtered,
+        energy_speed_mph=ft_s_to_mph(energy),
+        single_speed_mph=ft_s_to_mph(v0_mid),
+        wheel_distance_ft=wheel_d,
+        wheel_energy_speed_mph=ValueRange(*we),
+        skid_length_ft=skid_length_ft,
+        lost_pulse_gaps=gaps,
+        lost_pulses_estimate=max(lost, 0.0),
+        stop_index=stop,
+        complete=complete,
+        filter_alpha=alpha,
+        warnings=warnings,
+        source=record.source,
+        label=label,
+    )
+
+
+def _lost_pulse_gaps(pulses, v_ft_s, dt, min_expected: float = 3.0):
+    """Runs of samples with no new pulse although the car should have made some."""
+    inc = np.diff(pulses)
+    m = min(inc.size, v_ft_s.size - 1)
+    expected = v_ft_s[1 : m + 1] * dt / FT_PER_PULSE
+    zero = np.concatenate([[False], inc[:m] == 0, [False]])
+    edges = np.flatnonzero(np.diff(zero.astype(np.int8)))
+    gaps = []
+    for a, b in zip(edges[::2], edges[1::2]):
+        e = float(expected[a:b].sum())
+        if e >= min_expected:
+            gaps.append(LostPulseGap(a * dt, (b + 1) * dt, e))
+    return gaps
+
+
+def analyze_ram_image(ram: bytes, *, recorded_speed_mph=None, **options) -> SkidAnalysis:
+    """Analyse a Fig. 6-12 RAM image (as read from tape).
+
+    Parameters
+    ----------
+    ram : bytes
+        The 3010-byte dump (leading bytes before FBh are skipped).
+    recorded_speed_mph : float, optional
+        Overrides the image's speed fields.
+    **options
+        ``filter_alpha``, ``skid_length_ft``, ``tail_s``, ``label``, ``source``:
+        see :func:`analyze_record`.
+
+    Raises
+    ------
+    masslib.devices.skid_logger.tape_errors.RamImageError
+        Flags or length wrong (see :func:`~masslib.devices.skid_logger.accel_ram.parse_ram_image`).
+    masslib.validate.InputError
+        No deceleration in the record, or a bad option.
+    """
+    source = options.pop("source", "tape")
+    record = parse_ram_image(ram, source=source)
+    return analyze_record(record, recorded_speed_mph=recorded_speed_mph, **options)
+
+
+def fifth_wheel_speed_mph(pulses_per_s):
+    """Fifth-wheel speed: mph = pulses/s ÷ 10.3426 (chapter VI factor f)."""
+    return np.asarray(pulses_per_s, dtype=float) / PULSES_PER_S_PER_MPH
+
+
+from masslib.skidlab.site import (  # noqa: E402
+    OnsetEstimate,
+    SiteCurve,
+    estimate_onset_speed,
+    format_results_table,
+    measured_friction_curve,
+    site_curve,
+)
+
+__all__ = [
+    "FILTER_ALPHA_REPORT",
+    "filter_alpha_exact",
+    "first_order_filter",
+    "mu_from_skid",
+    "mu_series",
+    "analyze_record",
+    "analyze_ram_image",
+    "SkidAnalysis",
+    "ByteRange",
+    "ValueRange",
+    "LostPulseGap",
+    "fifth_wheel_speed_mph",
+    "moving_average",
+    "SiteCurve",
+    "site_curve",
+    "estimate_onset_speed",
+    "OnsetEstimate",
+    "measured_friction_curve",
+    "format_results_table",
+]
