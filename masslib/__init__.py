@@ -3,8 +3,8 @@
 An executable, teachable version of MASS, the Modular Accident Simulation
 System (Reed, University of Texas at Austin, Research Report 302-1F, 1983).
 
-The folders are the architecture; each arrow is the only direction in
-which imports may go (``tests/test_layout.py`` reads them):
+Its packages, from the bottom up (each arrow shows what a package may
+import; CONTRIBUTING.md in the repository explains the rules):
 
 ``units``, ``validate``, ``limits``   constants, input checks, input ranges: one home each
 ``physics/``      tire, vehicle, TRAJECT, CRASH, classification, hand calculations,
