@@ -50,7 +50,10 @@ def main() -> int:
         )
         audio_s = tape.read_wav(path)[0].size / fs
         best, med, out = best_of(lambda: tape.decode_wav(path), 3)
-    print(f"encode 3010-byte dump: {t_enc:.2f} s for {tape.tape_duration_s(3010):.1f} s of tape")
+    print(
+        f"encode {len(ram)}-byte dump: {t_enc:.2f} s for "
+        f"{tape.tape_duration_s(len(ram)):.1f} s of tape"
+    )
     print(
         f"decode {audio_s:.1f} s of audio (+4 % speed, 1 % wow, 6 dB SNR): best {best:.3f} s, "
         f"median {med:.3f} s -> {audio_s / best:.0f}x real time (target >= 50x); "

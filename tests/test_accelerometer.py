@@ -6,7 +6,6 @@ import numpy as np
 import pytest
 
 from masslib.devices.skid_logger import accel_physics as phys
-from masslib.devices.skid_logger import accel_ram
 from masslib.devices.skid_logger.accelerometer import (
     SEGMENTS,
     SITE_ONE,
@@ -14,6 +13,7 @@ from masslib.devices.skid_logger.accelerometer import (
     LoggerUnit,
     SkidRun,
 )
+from masslib.skidlab import record
 from masslib.validate import InputError
 
 
@@ -96,7 +96,7 @@ def test_ex_shows_truncated_speed_and_stores_it(tested_unit):
 
 
 def test_ex_samples_follow_the_skid(tested_unit):
-    rec = accel_ram.parse_ram_image(tested_unit.ram_image())
+    rec = record.parse_ram_image(tested_unit.ram_image())
     tr = tested_unit.truth
     assert rec.wheel_pulses[0] == 0  # counter reloaded at the brake edge
     assert np.all(np.diff(rec.wheel_pulses) >= 0)
@@ -161,7 +161,7 @@ def test_skid_longer_than_the_record_is_reported():
     img = u.field_test(SkidRun(slick, 60.5, seed=3, peak_factor=1.0))
     assert u.truth.stop_time_s == pytest.approx(88.73 / (0.5 * 32.2) + 0.06, abs=0.05)
     assert any("outlasted" in w for w in u.warnings)
-    assert any("outlasted" in w for w in accel_ram.parse_ram_image(img).warnings)
+    assert any("outlasted" in w for w in record.parse_ram_image(img).warnings)
 
 
 def test_power_off_before_td_loses_the_test(tested_unit):
@@ -187,6 +187,14 @@ def test_fifth_wheel_factor():
     assert phys.FT_PER_PULSE == pytest.approx(0.14181, abs=1e-5)
     assert phys.wheel_speed_mph(413.704) == pytest.approx(40.0, abs=1e-3)
     assert phys.displayed_speed_mph(419) == 40 and phys.displayed_speed_mph(413) == 39
+    assert phys.FIRMWARE_PULSES_PER_10K_MPH == 103426  # the 8085's fixed-point 10.3426
+
+
+def test_fifth_wheel_factors_are_the_labs():
+    # one definition: the emulator uses the data format's factors and conversion
+    assert phys.FT_PER_PULSE is record.FT_PER_PULSE
+    assert phys.PULSES_PER_S_PER_MPH is record.PULSES_PER_S_PER_MPH
+    assert phys.wheel_speed_mph is record.fifth_wheel_speed_mph
 
 
 @pytest.mark.parametrize("key", ["undamped", "A", "B", "C"])
@@ -295,6 +303,6 @@ def test_keys_pass_through_the_8279_fifo():
 
 
 def test_ex_counts_through_counter_1_and_adc_latch(tested_unit):
-    rec = accel_ram.parse_ram_image(tested_unit.ram_image())
+    rec = record.parse_ram_image(tested_unit.ram_image())
     assert tested_unit.read(0x4000) == rec.accel[-1]  # the ADC holds the last conversion
     assert tested_unit.read(0x0123) == 0xFF  # EPROM: no firmware survives

@@ -5,6 +5,7 @@ import pytest
 from masslib import units
 from masslib.cases import broadside
 from masslib.physics import handcalc
+from masslib.validate import InputError
 
 
 def test_eq_5_1_chevrolet_and_ford():
@@ -29,6 +30,17 @@ def test_skid_constant_conventions():
     d = handcalc.stopping_distance_ft(s, 0.7)
     assert d == pytest.approx(100.0, rel=1e-12)
     assert handcalc.drag_factor_from_skid(s, 100) == pytest.approx(0.7)
+
+
+def test_drag_factor_from_skid_is_the_skid_labs_mu_from_skid():
+    from masslib.skidlab import analysis
+
+    assert analysis.mu_from_skid is handcalc.drag_factor_from_skid
+    # the inverse of skid_speed_mph over the same distances, 0 … 2000 ft
+    s = handcalc.skid_speed_mph(2000, 0.5)
+    assert handcalc.drag_factor_from_skid(s, 2000) == pytest.approx(0.5)
+    with pytest.raises(InputError, match=r"distance_ft.*2000"):
+        handcalc.drag_factor_from_skid(s, 2000.5)
 
 
 def test_combined_and_remaining_speed():

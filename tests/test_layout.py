@@ -178,7 +178,13 @@ def test_library_and_lessons_use_the_new_names():
     files += list((REPO / "tests").glob("*.py")) + list((REPO / "benchmarks").glob("*.py"))
     files += list((REPO / "course").rglob("*.ipynb")) + list((REPO / "solutions").rglob("*"))
     for p in files:
-        if not p.is_file() or p.name == "test_layout.py" or "__pycache__" in p.parts:
+        # compare_revisions.py runs one snippet against 0.1 and this tree: it
+        # must use the 0.1 names, which both answer
+        if (
+            not p.is_file()
+            or p.name in ("test_layout.py", "compare_revisions.py")
+            or "__pycache__" in p.parts
+        ):
             continue
         text = p.read_text()
         for name in old:

@@ -13,9 +13,11 @@ from hypothesis import strategies as st
 
 from masslib.devices.skid_logger import accel_physics as phys
 from masslib.devices.skid_logger.accelerometer import SITE_ONE, SITE_TWO, LoggerUnit, SkidRun
-from masslib.devices.skid_logger.tape_errors import RamImageError
+from masslib.physics import handcalc
 from masslib.physics.tire import FrictionCurve
 from masslib.skidlab import analysis as skid
+from masslib.skidlab import record, signal, site
+from masslib.skidlab.record import RamImageError
 from masslib.units import G_FT_S2
 from masslib.validate import InputError
 
@@ -46,8 +48,12 @@ def test_eq_6_2_mu_from_skid_length():
     # eq 6-1 in ft/s gives the same number
     v = 30 * 22 / 15
     assert skid.mu_from_skid(30, 40) == pytest.approx(v * v / (2 * G_FT_S2 * 40))
-    with pytest.raises(InputError, match="length_ft"):
+    with pytest.raises(InputError, match="distance_ft"):
         skid.mu_from_skid(30, 0)
+    # one function with the hand calculation, so one domain: skids up to 2000 ft
+    assert skid.mu_from_skid is handcalc.drag_factor_from_skid
+    with pytest.raises(InputError, match=r"distance_ft.*ft.*2000"):
+        skid.mu_from_skid(30, 2500)
 
 
 def test_mu_from_calibration_bytes():
@@ -57,19 +63,37 @@ def test_mu_from_calibration_bytes():
 
 
 def test_eq_6_12_filter():
-    assert skid.filter_alpha_exact() == pytest.approx(0.005 / 0.105)  # errata: not 1/20
-    assert skid.FILTER_ALPHA_REPORT == 0.05
-    step = skid.first_order_filter(np.r_[0.0, np.ones(60)])
+    assert signal.filter_alpha_exact() == pytest.approx(0.005 / 0.105)  # errata: not 1/20
+    assert signal.FILTER_ALPHA_REPORT == 0.05
+    step = signal.first_order_filter(np.r_[0.0, np.ones(60)])
     n = np.arange(61)
     assert step == pytest.approx(np.where(n == 0, 0.0, 1 - 0.95**n))
-    assert skid.first_order_filter([3.0, 3.0]) == pytest.approx([3.0, 3.0])  # starts at X(0)
-    with pytest.raises(InputError):
-        skid.first_order_filter([1.0], alpha=0.0)
+    assert signal.first_order_filter([3.0, 3.0]) == pytest.approx([3.0, 3.0])  # starts at X(0)
+    assert signal.first_order_filter([]).size == 0
+    with pytest.raises(InputError, match="alpha"):
+        signal.first_order_filter([1.0], alpha=0.0)
+    # the analysis module re-exports the same objects
+    assert skid.first_order_filter is signal.first_order_filter
+    assert skid.filter_alpha_exact is signal.filter_alpha_exact
+
+
+def test_moving_average_is_centred():
+    assert signal.moving_average([0.0, 3.0, 0.0, 3.0, 0.0], 3) == pytest.approx(
+        [1.5, 1.0, 2.0, 1.0, 1.5]
+    )
+    with pytest.raises(InputError, match="samples"):
+        signal.moving_average([1.0, 2.0], 0)
 
 
 def test_fifth_wheel_factor_in_analysis():
-    assert skid.fifth_wheel_speed_mph(10.3426) == pytest.approx(1.0, abs=1e-5)
-    assert skid.fifth_wheel_speed_mph(413.7) == pytest.approx(40.0, abs=1e-3)
+    assert record.fifth_wheel_speed_mph(10.3426) == pytest.approx(1.0, abs=1e-5)
+    assert record.fifth_wheel_speed_mph(413.7) == pytest.approx(40.0, abs=1e-3)
+    assert isinstance(record.fifth_wheel_speed_mph(413.7), float)
+    assert record.fifth_wheel_speed_mph([0.0, 103.426]) == pytest.approx([0.0, 10.0], abs=1e-4)
+    assert skid.fifth_wheel_speed_mph is record.fifth_wheel_speed_mph
+    for bad in (-1.0, float("nan"), [1.0, float("inf")]):
+        with pytest.raises(InputError, match="pulses_per_s"):
+            record.fifth_wheel_speed_mph(bad)
 
 
 # --- one test --------------------------------------------------------------
@@ -149,7 +173,7 @@ def test_table_6_2_row_layout(site_two):
     assert [r[0][:2] for r in rows] == ["1.", "2.", "3.", "4.", "5.", "6.", "7.", "8."]
     assert rows[0][1] == "40 MPH" and rows[1][1] == f"{a.initial_one_g:02X}"
     assert rows[2][1] == f"{a.one_g_range.high:02X} - {a.one_g_range.low:02X}"
-    text = skid.format_results_table([x for x, _ in site_two], "SITE TWO (synthetic)")
+    text = site.format_results_table([x for x, _ in site_two], "SITE TWO (synthetic)")
     assert "Calibration Range Adjust" in text and text.count("MPH") >= 9
 
 
@@ -179,7 +203,7 @@ def true_distance_to_stop(surface, v_mph):
 
 
 def test_site_curve_follows_the_surface(site_two):
-    curve = skid.site_curve([a for a, _ in site_two])
+    curve = site.site_curve([a for a, _ in site_two])
     assert curve.max_tested_mph == pytest.approx(max(a.speed_mph_t[0] for a, _ in site_two))
     assert np.all(np.diff(curve.distance_ft) >= 0)
     for v in (15.0, 30.0):
@@ -189,18 +213,18 @@ def test_site_curve_follows_the_surface(site_two):
 
 
 def test_fig_6_33_estimate_and_extrapolation_flag(site_two):
-    curve = skid.site_curve([a for a, _ in site_two])
-    est = skid.estimate_onset_speed(curve, 65.0, 15.0)
+    curve = site.site_curve([a for a, _ in site_two])
+    est = site.estimate_onset_speed(curve, 65.0, 15.0)
     assert not est.extrapolated
     assert est.total_distance_ft == pytest.approx(est.impact_distance_ft + 65.0)
     assert curve.distance_at(est.speed_mph)[0] == pytest.approx(est.total_distance_ft, abs=0.5)
-    far = skid.estimate_onset_speed(curve, 200.0, 20.0)
+    far = site.estimate_onset_speed(curve, 200.0, 20.0)
     assert far.extrapolated and far.speed_mph > curve.max_tested_mph
     assert "EXTRAPOLATED" in far.text()
 
 
 def test_measured_friction_curve_for_traject(site_two):
-    curve = skid.measured_friction_curve([a for a, _ in site_two])
+    curve = site.measured_friction_curve([a for a, _ in site_two])
     assert isinstance(curve, FrictionCurve)
     assert curve.source == "measured (synthetic skid tests)"
     for v in (8.0, 20.0, 35.0):
@@ -211,7 +235,7 @@ def test_measured_friction_curve_for_traject(site_two):
 def test_measured_curve_drives_traject(site_two):
     trajectory = pytest.importorskip("masslib.physics.trajectory")
     vehicle_mod = pytest.importorskip("masslib.physics.vehicle")
-    curve = skid.measured_friction_curve([a for a, _ in site_two])
+    curve = site.measured_friction_curve([a for a, _ in site_two])
     car = vehicle_mod.Vehicle.from_weight(
         name="test car (synthetic)",
         weight_lbf=4000,

@@ -7,8 +7,9 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from masslib.devices.skid_logger import accel_ram, tape
+from masslib.devices.skid_logger import accel_ram, tape, tape_errors
 from masslib.devices.skid_logger.kcs_decode import decode_samples
+from masslib.skidlab import record
 
 FS = 48000
 PAYLOAD = np.random.default_rng(7).integers(0, 256, 300, dtype=np.uint8).tobytes()
@@ -264,19 +265,36 @@ def test_errors_are_value_errors():
         assert issubclass(cls, tape.TapeError) and issubclass(cls, ValueError)
 
 
+def test_ram_image_errors_are_the_labs_classes():
+    # one class each, defined with the data format and re-exported by devices
+    for name in (
+        "TapeError",
+        "RamImageError",
+        "NoStartFlagError",
+        "BadDividerFlagError",
+        "BadEndFlagsError",
+        "WrongLengthError",
+    ):
+        cls = getattr(record, name)
+        assert getattr(tape, name) is cls and getattr(tape_errors, name) is cls
+    assert issubclass(record.RamImageError, tape.TapeError)
+    with pytest.raises(tape.TapeError):  # an old except clause still catches a lab error
+        record.parse_ram_image(b"")
+
+
 # --- lab reader ----------------------------------------------------------
 
 
 def test_ram_image_to_tape_to_record_full_length(tmp_path):
     img = sample_image(1)
-    assert len(img) == accel_ram.DUMP_LENGTH == 3010
+    assert len(img) == record.DUMP_LENGTH == 3010
     path = tmp_path / "dump.wav"
     tape.encode_wav(img, path)
     x, fs = tape.read_wav(path)
     noisy = tape.tape_channel(x, fs, speed=1.03, wow=(0.01, 0.5), snr_db=6.0, seed=5)
     tape.write_wav(0.5 * noisy, path, sample_rate=fs)
     rec = tape.read_tape(path)
-    direct = accel_ram.parse_ram_image(img)
+    direct = record.parse_ram_image(img)
     assert (rec.zero_g, rec.one_g, rec.speed_mph) == (0x0A, 0x8F, 40)
     assert np.array_equal(rec.accel, direct.accel)
     assert np.array_equal(rec.wheel_pulses, direct.wheel_pulses)
@@ -287,7 +305,7 @@ def test_record_fields_follow_fig_6_12():
     assert img[0] == 0xFB and img[1003] == 0xFF and img[3008:3010] == b"\xff\xff"
     assert img[3004:3006] == b"\x40\x00" and img[3006:3008] == b"\x28\x00"  # 40 mph BCD, hex
     img[1004:1006] = (0x10000 - 575).to_bytes(2, "little")  # counter down from 0000h
-    rec = accel_ram.parse_ram_image(bytes(img))
+    rec = record.parse_ram_image(bytes(img))
     assert rec.wheel_pulses[0] == 575
     assert rec.accel.size == rec.wheel_pulses.size == 1000
     assert rec.t_s[-1] == pytest.approx(4.995)
@@ -295,10 +313,10 @@ def test_record_fields_follow_fig_6_12():
 
 def test_reader_tolerates_up_counts_and_bcd_only_speed():
     img = bytearray(sample_image(6))
-    direct = accel_ram.parse_ram_image(bytes(img))
+    direct = record.parse_ram_image(bytes(img))
     img[1004:3004] = direct.wheel_pulses.astype("<u2").tobytes()  # counts stored going up
     img[3006:3008] = b"\x00\x00"  # only the BCD speed field filled in
-    rec = accel_ram.parse_ram_image(bytes(img))
+    rec = record.parse_ram_image(bytes(img))
     assert np.array_equal(rec.wheel_pulses, direct.wheel_pulses)
     assert rec.speed_mph == 40
     assert any("going up" in w for w in rec.warnings)
@@ -306,21 +324,37 @@ def test_reader_tolerates_up_counts_and_bcd_only_speed():
 
 def test_reader_faults_each_their_own_error():
     img = sample_image(3)
-    with pytest.raises(tape.NoStartFlagError):
-        accel_ram.parse_ram_image(bytes(b if b != 0xFB else 0xFA for b in img))
-    with pytest.raises(tape.BadDividerFlagError):
-        accel_ram.parse_ram_image(img[:500] + img[501:])  # a byte lost before 1003
-    with pytest.raises(tape.WrongLengthError):
-        accel_ram.parse_ram_image(img[:2000])
+    with pytest.raises(record.NoStartFlagError):
+        record.parse_ram_image(bytes(b if b != 0xFB else 0xFA for b in img))
+    with pytest.raises(record.BadDividerFlagError):
+        record.parse_ram_image(img[:500] + img[501:])  # a byte lost before 1003
+    with pytest.raises(record.WrongLengthError):
+        record.parse_ram_image(img[:2000])
     bad_end = bytearray(img)
     bad_end[3009] = 0x00
-    with pytest.raises(tape.BadEndFlagsError):
-        accel_ram.parse_ram_image(bytes(bad_end))
+    with pytest.raises(record.BadEndFlagsError):
+        record.parse_ram_image(bytes(bad_end))
+
+
+def test_writer_checks_its_input_and_bcd_round_trips():
+    from masslib.validate import InputError
+
+    with pytest.raises(InputError, match="accel and wheel_raw"):
+        accel_ram.build_dump(0x0A, 0x8F, np.zeros(999), np.zeros(1000), 40)
+    with pytest.raises(InputError, match="9999"):
+        accel_ram.bcd_encode(10000)
+    for n in (0, 7, 40, 99, 1982, 9999):
+        assert record.bcd_decode(accel_ram.bcd_encode(n)) == n
+    assert record.bcd_decode(0x4A) is None
+    # the writer module still answers the format's names of masslib 0.1
+    assert accel_ram.parse_ram_image is record.parse_ram_image
+    assert accel_ram.SkidTestRecord is record.SkidTestRecord
+    assert accel_ram.SAMPLE_INTERVAL_S is record.SAMPLE_INTERVAL_S
 
 
 def test_reader_skips_to_start_flag_and_ignores_extra():
     img = sample_image(4)
-    rec = accel_ram.parse_ram_image(b"\x00\x12" + img + b"\x55\x55")
+    rec = record.parse_ram_image(b"\x00\x12" + img + b"\x55\x55")
     assert any("skipped 2" in w for w in rec.warnings)
     assert any("ignored 2" in w for w in rec.warnings)
 
@@ -336,8 +370,8 @@ FUZZ = settings(
 @given(st.binary(max_size=4000))
 def test_fuzz_parser_random_bytes(blob):
     try:
-        rec = accel_ram.parse_ram_image(blob)
-    except tape.RamImageError:
+        rec = record.parse_ram_image(blob)
+    except record.RamImageError:
         return
     assert rec.accel.size == 1000
 
@@ -352,8 +386,8 @@ def test_fuzz_parser_truncation_and_bit_flips(cut, flips):
         img[pos] ^= 1 << bit
     for blob in (bytes(img), bytes(img[:cut])):
         try:
-            accel_ram.parse_ram_image(blob)
-        except tape.RamImageError:
+            record.parse_ram_image(blob)
+        except record.RamImageError:
             pass
 
 

@@ -26,13 +26,12 @@ from masslib.devices.skid_logger.accel_physics import (
     SkidTruth,
     Surface,
 )
-from masslib.devices.skid_logger.accel_ram import SkidTestRecord, parse_ram_image
 from masslib.devices.skid_logger.accelerometer import LoggerUnit
 from masslib.physics.tire import FrictionCurve
-from masslib.skidlab.analysis import (
+from masslib.skidlab.analysis import SkidAnalysis, analyze_record
+from masslib.skidlab.record import SkidTestRecord, parse_ram_image
+from masslib.skidlab.site import (
     SiteCurve,
-    SkidAnalysis,
-    analyze_record,
     estimate_onset_speed,
     format_results_table,
     measured_friction_curve,

@@ -20,7 +20,9 @@ import numpy as np
 from scipy import integrate
 
 from masslib.interactive.panel import Panel
-from masslib.skidlab.analysis import TRUNCATION_MPH, first_order_filter
+from masslib.skidlab.analysis import TRUNCATION_MPH
+from masslib.skidlab.record import SAMPLE_INTERVAL_S
+from masslib.skidlab.signal import first_order_filter
 from masslib.units import G_FT_S2, ft_s_to_mph
 
 
@@ -61,8 +63,9 @@ def recalibration_panel(session=None) -> Panel:
         t = a.t_s
         end = min(t.size, a.stop_index + 101)
         mu = series / (one_g - z)
-        v0 = G_FT_S2 * integrate.simpson(mu[:end], dx=0.005)
-        v = v0 - G_FT_S2 * integrate.cumulative_simpson(mu[:end], dx=0.005, initial=0.0)
+        dt = SAMPLE_INTERVAL_S
+        v0 = G_FT_S2 * integrate.simpson(mu[:end], dx=dt)
+        v = v0 - G_FT_S2 * integrate.cumulative_simpson(mu[:end], dx=dt, initial=0.0)
         ax1, ax2 = fig.subplots(2, 1, sharex=True)
         ax1.plot(t, excess / (one_g - z), color="0.75", lw=0.7, label="unfiltered")
         ax1.plot(

@@ -24,7 +24,7 @@ from masslib import limits, validate
 from masslib.units import G_FT_S2, SKID_CONSTANT_EXACT, ft_s_to_mph, mph_to_ft_s
 
 
-def _constant(constant):
+def _constant(constant: float) -> float:
     return validate.in_range("constant", constant, "mph²/(ft)", 29.0, 31.0)
 
 
@@ -46,10 +46,38 @@ def skid_speed_mph(distance_ft, drag_factor, *, constant=SKID_CONSTANT_EXACT):
     return math.sqrt(_constant(constant) * d * f)
 
 
-def drag_factor_from_skid(speed_mph, distance_ft, *, constant=SKID_CONSTANT_EXACT):
-    """Drag factor from a test skid of known speed and length (eq 6-1): f = S²/(C·d)."""
+def drag_factor_from_skid(
+    speed_mph: float, distance_ft: float, *, constant: float = SKID_CONSTANT_EXACT
+) -> float:
+    """Drag factor (average friction) of a skid to rest of known speed and length.
+
+    Eq 6-2 solved for f, f = S²/(C·d); with C = 2g/(22/15)² it is eq 6-1,
+    μ = V²/(2gs) in ft/s.  The skid lab's :func:`masslib.skidlab.analysis.mu_from_skid`
+    is this very function.
+
+    Parameters
+    ----------
+    speed_mph : float
+        Speed S at the start of the skid, mph, 0 … 200.
+    distance_ft : float
+        Skid length d, ft, in (0, 2000]: the same upper limit as the distance
+        :func:`skid_speed_mph` accepts (:data:`masslib.limits.SKID_DISTANCE_FT`),
+        so the two functions invert each other over one domain.
+    constant : float
+        C = 2g/(22/15)² = 29.94 (default) or the rounded 30 of eq 6-2; 29 … 31.
+
+    Returns
+    -------
+    float
+        f, in g (μ when every wheel slides on a level road).
+
+    Raises
+    ------
+    masslib.validate.InputError
+        Any argument outside its range (a zero or negative distance included).
+    """
     s = validate.within("speed_mph", speed_mph, limits.SPEED_MPH)
-    d = validate.positive("distance_ft", distance_ft, "ft", 2000.0)
+    d = validate.positive("distance_ft", distance_ft, "ft", limits.SKID_DISTANCE_FT.hi)
     return s * s / (_constant(constant) * d)
 
 

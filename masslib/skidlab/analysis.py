@@ -1,21 +1,25 @@
-"""Skid-test analysis: from the logger's bytes to friction and speed (chapter VI).
+"""Skid-test analysis: one test, from the logger's bytes to friction and speed (chapter VI).
 
-The laboratory half of the report's skid-test system, finished.
+The laboratory half of the report's skid-test system, for one test.
 
-* μ from a skid length and a speed (eqs 6-1, 6-2): :func:`mu_from_skid`.
 * μ(t) from the accelerometer bytes, μ = (DATA − zero g)/(one g − zero g)
   (eq 6-11 with the unit's calibration): :func:`mu_series`.
-* The first-order smoothing filter of eq 6-12,
-  D(n) = D(n−1) + α·(X(n) − D(n−1)): :func:`first_order_filter`.  The report
-  prints α = T_s/(T_s + T) = 1/20 = 0.05, but 0.005/0.105 = 0.0476
-  (:func:`filter_alpha_exact`); the default reproduces the report.  With
-  T = 0.1 s the −3 dB point is near 1.6 Hz, not the 10 Hz the text says.
 * Velocity and distance by Simpson integration (scipy.integrate), the
   one-g recalibration of Tables 6-2/6-3, the energy cross-integration of
   eqs 6-13/6-14, the fifth-wheel distance with lost-pulse detection:
   :func:`analyze_record` / :func:`analyze_ram_image`.
-* Site curves, the Fig. 6-33 speed estimate and a measured μ(V) for
-  TRAJECT: :mod:`masslib.skidlab.site` (re-exported here).
+* μ from a skid length and a speed (eqs 6-1, 6-2): :func:`mu_from_skid`,
+  which *is* :func:`masslib.physics.handcalc.drag_factor_from_skid` (one
+  function, two names; distances up to 2000 ft).
+
+The data format (RAM layout, sample interval, fifth-wheel factors,
+:class:`~masslib.skidlab.record.SkidTestRecord`,
+:func:`~masslib.skidlab.record.parse_ram_image`) lives in
+:mod:`masslib.skidlab.record`, the filters (eq 6-12, moving average) in
+:mod:`masslib.skidlab.signal`; both are re-exported here so that older
+``from masslib.skidlab.analysis import …`` lines keep working.  Site curves,
+the Fig. 6-33 estimate, Table 6-2 and a measured μ(V) are in
+:mod:`masslib.skidlab.site`, which uses this module (never the reverse).
 
 Speeds are in mph and distances in ft at the edges; the integration runs in
 ft/s with g = 32.2 ft/s² (:data:`masslib.units.G_FT_S2`).
@@ -40,87 +44,67 @@ How good the answers are (measured on the synthetic emulator)
 from __future__ import annotations
 
 import math
+import warnings as _warnings
 from dataclasses import dataclass, field
-from typing import NamedTuple
+from typing import Any, NamedTuple
 
 import numpy as np
-from scipy import integrate, signal
+import numpy.typing as npt
+from scipy import integrate
 
-from masslib import limits, validate
-from masslib.devices.skid_logger.accel_physics import FT_PER_PULSE, PULSES_PER_S_PER_MPH
-from masslib.devices.skid_logger.accel_ram import SAMPLE_INTERVAL_S, SkidTestRecord, parse_ram_image
-from masslib.units import FT_S_PER_MPH, G_FT_S2, SKID_CONSTANT_EXACT, ft_s_to_mph
+from masslib import validate
+from masslib.physics.handcalc import drag_factor_from_skid
+from masslib.skidlab.record import (
+    FT_PER_PULSE,
+    PULSES_PER_S_PER_MPH,
+    SAMPLE_INTERVAL_S,
+    SkidTestRecord,
+    fifth_wheel_speed_mph,
+    parse_ram_image,
+)
+from masslib.skidlab.signal import (
+    FILTER_ALPHA_REPORT,
+    filter_alpha_exact,
+    first_order_filter,
+    moving_average,
+)
+from masslib.units import FT_S_PER_MPH, G_FT_S2, ft_s_to_mph
 
-#: Eq 6-12 filter constant as the report prints it (1/20).
-FILTER_ALPHA_REPORT = 0.05
 #: Upper end of the fifth-wheel truncation band: true = display + 0 … 0.99 mph.
 TRUNCATION_MPH = 0.99
 
-
-def filter_alpha_exact(
-    sample_interval_s: float = SAMPLE_INTERVAL_S, period_s: float = 0.1
-) -> float:
-    """T_s/(T_s + T) of eq 6-12: 0.005/0.105 = 0.0476 for the report's values."""
-    ts = validate.positive("sample_interval_s", sample_interval_s, "s")
-    t = validate.positive("period_s", period_s, "s")
-    return ts / (ts + t)
+#: Average friction of a skid to rest, eq 6-2: μ = v²/(C·s).  The same
+#: function as :func:`masslib.physics.handcalc.drag_factor_from_skid`
+#: (``mu_from_skid(speed_mph, distance_ft, *, constant=29.94)``; distance
+#: in (0, 2000] ft, C in 29 … 31).
+mu_from_skid = drag_factor_from_skid
 
 
-def first_order_filter(x, alpha: float = FILTER_ALPHA_REPORT) -> np.ndarray:
-    """Eq 6-12: D(n) = D(n−1) + α·(X(n) − D(n−1)), starting at D(0) = X(0).
+def mu_series(codes: npt.ArrayLike, zero_g: float, one_g: float) -> np.ndarray:
+    """μ(t) = (DATA − zero g)/(one g − zero g) for each accelerometer byte.
 
     Parameters
     ----------
-    x : array_like
-        Unfiltered samples X(n).
-    alpha : float
-        Filter constant in (0, 1]; 0.05 as printed, 0.0476 exact.
+    codes : array_like
+        Accelerometer bytes (ADC counts).
+    zero_g, one_g : float
+        Calibration bytes; one g must lie above zero g.
+
+    Returns
+    -------
+    numpy.ndarray
+        μ for each sample (deceleration in g).
+
+    Raises
+    ------
+    masslib.validate.InputError
+        ``one_g`` not above ``zero_g``.
     """
-    a = validate.in_range("alpha", alpha, "", 0.0, 1.0, lo_open=True)
-    x = np.asarray(x, dtype=float)
-    if x.size == 0:
-        return x.copy()
-    y, _ = signal.lfilter([a], [1.0, a - 1.0], x, zi=[(1.0 - a) * x[0]])
-    return y
-
-
-def mu_from_skid(
-    speed_mph: float, length_ft: float, *, constant: float = SKID_CONSTANT_EXACT
-) -> float:
-    """Average friction from a skid to rest, eq 6-2: μ = v²/(C·s).
-
-    Parameters
-    ----------
-    speed_mph : float
-        Speed at the start of the skid, mph.
-    length_ft : float
-        Skid length, ft.
-    constant : float
-        C = 2g/(22/15)² = 29.94 (exact, g = 32.2 ft/s²); the report rounds to 30.
-        Eq 6-1, μ = V²/(2gs) in ft/s, is the same formula.
-    """
-    v = validate.within("speed_mph", speed_mph, limits.SPEED_MPH)
-    s = validate.positive("length_ft", length_ft, "ft")
-    c = validate.positive("constant", constant, "mph²/ft")
-    return v * v / (c * s)
-
-
-def mu_series(codes, zero_g: float, one_g: float) -> np.ndarray:
-    """μ(t) = (DATA − zero g)/(one g − zero g) for each accelerometer byte."""
     if not one_g > zero_g:
         raise validate.InputError(
             f"one_g = {one_g} must be above zero_g = {zero_g} (ADC counts) to compute μ"
         )
     return (np.asarray(codes, dtype=float) - zero_g) / (one_g - zero_g)
-
-
-def moving_average(x, n: int) -> np.ndarray:
-    """Centred moving average over ``n`` samples (no lag; ends use what exists)."""
-    x = np.asarray(x, dtype=float)
-    kernel = np.ones(n)
-    num = np.convolve(x, kernel, mode="same")
-    den = np.convolve(np.ones_like(x), kernel, mode="same")
-    return num / den
 
 
 class ByteRange(NamedTuple):
@@ -142,6 +126,7 @@ class ValueRange(NamedTuple):
 
     @property
     def mid(self) -> float:
+        """The middle of the range."""
         return 0.5 * (self.low + self.high)
 
 
@@ -215,7 +200,7 @@ class SkidAnalysis:
     t_s: np.ndarray
     mu_t: np.ndarray
     mu_t_filtered: np.ndarray
-    mu_t_initial: object
+    mu_t_initial: np.ndarray | None
     speed_mph_t: np.ndarray
     distance_ft_t: np.ndarray
     wheel_distance_ft_t: np.ndarray
@@ -225,7 +210,7 @@ class SkidAnalysis:
     one_g_range: ByteRange
     one_g_exact: float
     onset_speed_mph: ValueRange
-    onset_speed_initial_mph: object
+    onset_speed_initial_mph: float | None
     distance_ft: float
     distance_range_ft: ValueRange
     distance_filtered_ft: float
@@ -233,17 +218,17 @@ class SkidAnalysis:
     single_speed_mph: float
     wheel_distance_ft: float
     wheel_energy_speed_mph: ValueRange
-    skid_length_ft: object
-    lost_pulse_gaps: list
+    skid_length_ft: float | None
+    lost_pulse_gaps: list[LostPulseGap]
     lost_pulses_estimate: float
     stop_index: int
     complete: bool
     filter_alpha: float
-    warnings: list = field(default_factory=list)
+    warnings: list[str] = field(default_factory=list)
     source: str = "tape"
     label: str = ""
 
-    def table(self) -> list:
+    def table(self) -> list[tuple[str, str]]:
         """The Table 6-2 column for this test: a list of (row, text) pairs."""
         skid = "—" if self.skid_length_ft is None else f"{self.skid_length_ft:.1f} FT"
         return [
@@ -266,7 +251,7 @@ class SkidAnalysis:
             ),
         ]
 
-    def as_dict(self) -> dict:
+    def as_dict(self) -> dict[str, Any]:
         """Plain-number summary (JSON-ready)."""
         return {
             "label": self.label,
@@ -307,7 +292,7 @@ class SkidAnalysis:
             "warnings": list(self.warnings),
         }
 
-    def speed_distance(self):
+    def speed_distance(self) -> tuple[np.ndarray, np.ndarray]:
         """(speed_mph, distance_to_stop_ft): this test's Fig. 6-32 curve.
 
         Speed is made non-increasing first (noise can make it wobble), so the
@@ -332,9 +317,9 @@ def _simpson(y, dt):
 def analyze_record(
     record: SkidTestRecord,
     *,
-    recorded_speed_mph=None,
+    recorded_speed_mph: float | None = None,
     filter_alpha: float = FILTER_ALPHA_REPORT,
-    skid_length_ft=None,
+    skid_length_ft: float | None = None,
     tail_s: float = 0.5,
     label: str = "",
 ) -> SkidAnalysis:
@@ -342,9 +327,9 @@ def analyze_record(
 
     Parameters
     ----------
-    record : SkidTestRecord
-        From :func:`masslib.devices.skid_logger.tape.read_tape` or
-        :func:`masslib.devices.skid_logger.accel_ram.parse_ram_image`.
+    record : masslib.skidlab.record.SkidTestRecord
+        From :func:`masslib.skidlab.record.parse_ram_image` (which is what a
+        tape reader returns after decoding the cassette).
     recorded_speed_mph : float, optional
         Fifth-wheel speed displayed at the brake signal; defaults to the
         record's speed fields (8BBCh–8BBFh).  True speed = this + 0 … 0.99.
@@ -518,7 +503,9 @@ def _lost_pulse_gaps(pulses, v_ft_s, dt, min_expected: float = 3.0):
     return gaps
 
 
-def analyze_ram_image(ram: bytes, *, recorded_speed_mph=None, **options) -> SkidAnalysis:
+def analyze_ram_image(
+    ram: bytes, *, recorded_speed_mph: float | None = None, **options: Any
+) -> SkidAnalysis:
     """Analyse a Fig. 6-12 RAM image (as read from tape).
 
     Parameters
@@ -533,8 +520,8 @@ def analyze_ram_image(ram: bytes, *, recorded_speed_mph=None, **options) -> Skid
 
     Raises
     ------
-    masslib.devices.skid_logger.tape_errors.RamImageError
-        Flags or length wrong (see :func:`~masslib.devices.skid_logger.accel_ram.parse_ram_image`).
+    masslib.skidlab.record.RamImageError
+        Flags or length wrong (see :func:`~masslib.skidlab.record.parse_ram_image`).
     masslib.validate.InputError
         No deceleration in the record, or a bad option.
     """
@@ -543,24 +530,44 @@ def analyze_ram_image(ram: bytes, *, recorded_speed_mph=None, **options) -> Skid
     return analyze_record(record, recorded_speed_mph=recorded_speed_mph, **options)
 
 
-def fifth_wheel_speed_mph(pulses_per_s):
-    """Fifth-wheel speed: mph = pulses/s ÷ 10.3426 (chapter VI factor f)."""
-    return np.asarray(pulses_per_s, dtype=float) / PULSES_PER_S_PER_MPH
-
-
-from masslib.skidlab.site import (  # noqa: E402
-    OnsetEstimate,
-    SiteCurve,
-    estimate_onset_speed,
-    format_results_table,
-    measured_friction_curve,
-    site_curve,
+#: Names that lived here in masslib 0.1 and now live in masslib.skidlab.site.
+_SITE_NAMES = frozenset(
+    {
+        "OnsetEstimate",
+        "SiteCurve",
+        "estimate_onset_speed",
+        "format_results_table",
+        "measured_friction_curve",
+        "site_curve",
+    }
 )
+
+
+def __getattr__(name: str) -> Any:
+    """The site names of masslib 0.1, answered from :mod:`masslib.skidlab.site` for one release.
+
+    Imported on first use, so that this module never imports ``site``
+    (``site`` imports this module).
+    """
+    if name in _SITE_NAMES:
+        from masslib.skidlab import site
+
+        _warnings.warn(
+            f"masslib.skidlab.analysis.{name} has moved to masslib.skidlab.site.{name}; "
+            "the old name will be removed in the next release",
+            DeprecationWarning,
+            stacklevel=2,
+        )
+        return getattr(site, name)
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+
 
 __all__ = [
     "FILTER_ALPHA_REPORT",
+    "TRUNCATION_MPH",
     "filter_alpha_exact",
     "first_order_filter",
+    "moving_average",
     "mu_from_skid",
     "mu_series",
     "analyze_record",
@@ -570,11 +577,9 @@ __all__ = [
     "ValueRange",
     "LostPulseGap",
     "fifth_wheel_speed_mph",
-    "moving_average",
-    "SiteCurve",
-    "site_curve",
-    "estimate_onset_speed",
-    "OnsetEstimate",
-    "measured_friction_curve",
-    "format_results_table",
+    "FT_PER_PULSE",
+    "PULSES_PER_S_PER_MPH",
+    "SAMPLE_INTERVAL_S",
+    "SkidTestRecord",
+    "parse_ram_image",
 ]

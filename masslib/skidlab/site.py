@@ -18,12 +18,15 @@ give the site's characteristics:
 
 from __future__ import annotations
 
+from collections.abc import Iterable
 from dataclasses import dataclass
 
 import numpy as np
 
 from masslib import limits, validate
 from masslib.physics.tire import FrictionCurve
+from masslib.skidlab.analysis import SkidAnalysis
+from masslib.skidlab.signal import moving_average
 
 
 @dataclass(frozen=True)
@@ -53,16 +56,17 @@ class SiteCurve:
 
     @property
     def max_tested_ft(self) -> float:
+        """Distance to rest from the fastest tested speed, ft."""
         return float(self.distance_ft[-1])
 
-    def distance_at(self, speed_mph):
+    def distance_at(self, speed_mph: float) -> tuple[float, bool]:
         """(distance_ft, extrapolated) for a speed in mph."""
         v = validate.within("speed_mph", speed_mph, limits.SPEED_MPH)
         if v <= self.max_tested_mph:
             return float(np.interp(v, self.speed_mph, self.distance_ft)), False
         return self.max_tested_ft + self.slope_ft_per_mph * (v - self.max_tested_mph), True
 
-    def speed_at(self, distance_ft):
+    def speed_at(self, distance_ft: float) -> tuple[float, bool]:
         """(speed_mph, extrapolated) for a distance to stop in ft."""
         d = validate.in_range("distance_ft", distance_ft, "ft", 0.0, 5000.0)
         if d <= self.max_tested_ft:
@@ -70,15 +74,26 @@ class SiteCurve:
         return self.max_tested_mph + (d - self.max_tested_ft) / self.slope_ft_per_mph, True
 
 
-def site_curve(analyses, *, step_mph: float = 0.25, label: str = "") -> SiteCurve:
+def site_curve(
+    analyses: Iterable[SkidAnalysis], *, step_mph: float = 0.25, label: str = ""
+) -> SiteCurve:
     """Combine several tests at one site into a distance-vs-speed curve.
 
     Parameters
     ----------
     analyses : sequence of masslib.skidlab.analysis.SkidAnalysis
     step_mph : float
-        Grid spacing, mph.
+        Grid spacing, mph, 0.01 … 5.
     label : str
+
+    Returns
+    -------
+    SiteCurve
+
+    Raises
+    ------
+    masslib.validate.InputError
+        No analyses, or ``step_mph`` out of range.
     """
     analyses = list(analyses)
     if not analyses:
@@ -131,6 +146,7 @@ class OnsetEstimate:
     impact_speed_mph: float
 
     def text(self) -> str:
+        """The estimate in one sentence, flagged if it is an extrapolation."""
         note = (
             " — EXTRAPOLATED beyond the tested range (straight-line extension)"
             if self.extrapolated
@@ -165,7 +181,7 @@ def estimate_onset_speed(
 
 
 def measured_friction_curve(
-    analyses,
+    analyses: Iterable[SkidAnalysis],
     *,
     bin_mph: float = 2.5,
     min_speed_mph: float = 2.0,
@@ -186,8 +202,6 @@ def measured_friction_curve(
     masslib.physics.tire.FrictionCurve
         Knots at the bin centres; held constant outside them.
     """
-    from masslib.skidlab.analysis import moving_average
-
     analyses = list(analyses)
     if not analyses:
         raise validate.InputError("measured_friction_curve needs at least one analysed test")
@@ -217,8 +231,19 @@ def measured_friction_curve(
     return FrictionCurve(tuple(knots_v), tuple(knots_mu), source)
 
 
-def format_results_table(analyses, title: str = "") -> str:
-    """A Table 6-2 style text table, one column per test."""
+def format_results_table(analyses: Iterable[SkidAnalysis], title: str = "") -> str:
+    """A Table 6-2 style text table, one column per test.
+
+    Parameters
+    ----------
+    analyses : iterable of masslib.skidlab.analysis.SkidAnalysis
+    title : str
+        First line of the table (omitted if empty).
+
+    Returns
+    -------
+    str
+    """
     analyses = list(analyses)
     rows = [a.table() for a in analyses]
     names = [r[0] for r in rows[0]] if rows else []
@@ -231,3 +256,13 @@ def format_results_table(analyses, title: str = "") -> str:
     for k, name in enumerate(names):
         lines.append(name.ljust(width) + "".join(r[k][1].center(colw) for r in rows))
     return "\n".join(lines)
+
+
+__all__ = [
+    "SiteCurve",
+    "site_curve",
+    "OnsetEstimate",
+    "estimate_onset_speed",
+    "measured_friction_curve",
+    "format_results_table",
+]

@@ -40,8 +40,10 @@ Strain gauges, amplifier, ADC
 
 Fifth wheel
     36 magnets on a wheel of 9.75 in radius: one pulse per 2π·9.75/(12·36)
-    = 0.14181 ft, so mph = pulses/s ÷ 10.3426.  It rolls on during the skid
-    (it is not braked); when it bounces it misses magnets (optional).
+    = 0.14181 ft, so mph = pulses/s ÷ 10.3426 (the factors are part of the
+    data format, :mod:`masslib.skidlab.record`, and are re-exported here).
+    It rolls on during the skid (it is not braked); when it bounces it
+    misses magnets (optional).
 """
 
 from __future__ import annotations
@@ -53,26 +55,18 @@ import numpy as np
 from scipy import signal
 
 from masslib import validate
-from masslib.units import FT_S_PER_MPH, G_FT_S2, IN_PER_FT
+from masslib.skidlab.record import FT_PER_PULSE, fifth_wheel_speed_mph
+from masslib.skidlab.record import MAGNETS as MAGNETS  # re-exported (masslib 0.1 name)
+from masslib.skidlab.record import PULSES_PER_S_PER_MPH as PULSES_PER_S_PER_MPH
+from masslib.skidlab.record import WHEEL_RADIUS_IN as WHEEL_RADIUS_IN
+from masslib.units import FT_S_PER_MPH, G_FT_S2
 
 # ---------------------------------------------------------------- fifth wheel
-#: Fifth-wheel radius used in the report's factor, in.
-WHEEL_RADIUS_IN = 9.75
-#: Magnets (pulses) per revolution.
-MAGNETS = 36
-#: Distance per pulse, ft: 2π·9.75/(12·36) = 0.14181 ft.
-FT_PER_PULSE = 2.0 * math.pi * WHEEL_RADIUS_IN / (IN_PER_FT * MAGNETS)
-#: Pulses per second at 1 mph: (22/15)/0.14181 = 10.3426 (the report's 1/f).
-PULSES_PER_S_PER_MPH = FT_S_PER_MPH / FT_PER_PULSE
-
-
-def wheel_speed_mph(pulses_per_s):
-    """Fifth-wheel speed, mph = pulses/s ÷ 10.3426 (chapter VI, factor f)."""
-    return (
-        np.asarray(pulses_per_s, dtype=float) / PULSES_PER_S_PER_MPH
-        if np.ndim(pulses_per_s)
-        else float(pulses_per_s) / PULSES_PER_S_PER_MPH
-    )
+#: Fifth-wheel speed from a pulse rate: the lab's own conversion (one
+#: function, two names), :func:`masslib.skidlab.record.fifth_wheel_speed_mph`.
+wheel_speed_mph = fifth_wheel_speed_mph
+#: The firmware's fixed-point form of the factor: pulses/s per mph × 10⁴ = 103426.
+FIRMWARE_PULSES_PER_10K_MPH = round(PULSES_PER_S_PER_MPH * 10_000)
 
 
 def displayed_speed_mph(count_per_window: int) -> int:
@@ -82,7 +76,7 @@ def displayed_speed_mph(count_per_window: int) -> int:
     The true speed is therefore the display + 0 … 0.99 mph (plus one pulse
     of counting uncertainty, 0.097 mph).
     """
-    return (int(count_per_window) * 10000) // 103426
+    return (int(count_per_window) * 10000) // FIRMWARE_PULSES_PER_10K_MPH
 
 
 # ---------------------------------------------------------------- beam

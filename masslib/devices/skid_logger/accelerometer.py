@@ -45,8 +45,6 @@ from masslib.devices.skid_logger import accel_physics as phys
 from masslib.devices.skid_logger.accel_chips import KEY_CODES, Kbd8279, Pit8253
 from masslib.devices.skid_logger.accel_physics import (
     DAMPER_SETTINGS,
-    FT_PER_PULSE,
-    PULSES_PER_S_PER_MPH,
     SITE_ONE,
     SITE_TWO,
     SkidRun,
@@ -54,10 +52,15 @@ from masslib.devices.skid_logger.accel_physics import (
     displayed_speed_mph,
     wheel_speed_mph,
 )
-from masslib.devices.skid_logger.accel_ram import (
+from masslib.devices.skid_logger.accel_ram import bcd_encode
+from masslib.skidlab.record import (
     ADDR_DG_START,
     ADDR_TAPE_START,
     ADDR_TAPE_STOP,
+    DIVIDER_FLAG,
+    DUMP_LENGTH,
+    END_FLAG,
+    FT_PER_PULSE,
     N_SAMPLES,
     OFF_ACCEL,
     OFF_DIVIDER,
@@ -67,11 +70,11 @@ from masslib.devices.skid_logger.accel_ram import (
     OFF_SPEED_HEX,
     OFF_WHEEL,
     OFF_ZERO_G,
+    PULSES_PER_S_PER_MPH,
     RAM_BASE,
     RAM_SIZE,
     SAMPLE_INTERVAL_S,
     START_FLAG,
-    bcd_encode,
 )
 
 __all__ = [
@@ -225,7 +228,7 @@ class LoggerUnit:
 
     def ram_image(self) -> bytes:
         """The 3010 bytes 8000h … 8BC1h (what TD sends with reset pointers)."""
-        return bytes(self.ram[: OFF_END + 2])
+        return bytes(self.ram[:DUMP_LENGTH])
 
     # ----------------------------------------------------------- display
     @property
@@ -310,12 +313,12 @@ class LoggerUnit:
         for port, byte in ((3, 0x36), (0, 0x00), (0, 0x05), (3, 0x74), (1, 0x00), (1, 0x00)):
             self.write(ADDR_PIT + port, byte)
         self.write(RAM_BASE, START_FLAG)
-        self.write(RAM_BASE + OFF_DIVIDER, 0xFF)
-        self.write(RAM_BASE + OFF_END, 0xFF)
-        self.write(RAM_BASE + OFF_END + 1, 0xFF)
+        self.write(RAM_BASE + OFF_DIVIDER, DIVIDER_FLAG)
+        self.write(RAM_BASE + OFF_END, END_FLAG)
+        self.write(RAM_BASE + OFF_END + 1, END_FLAG)
         self._poke16(ADDR_DG_START, RAM_BASE + OFF_ACCEL)
         self._poke16(ADDR_TAPE_START, RAM_BASE)
-        self._poke16(ADDR_TAPE_STOP, RAM_BASE + OFF_END + 2)
+        self._poke16(ADDR_TAPE_STOP, RAM_BASE + DUMP_LENGTH)
         self.addr = RAM_BASE
         self.data = 0
         self.substituting = False

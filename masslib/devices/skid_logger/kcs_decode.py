@@ -165,6 +165,202 @@ def _crossings(y: np.ndarray) -> np.ndarray:
     return np.unique(j + np.clip(frac, 0.0, 1.0))
 
 
+@dataclass
+class _HalfCycles:
+    """The recording as a sequence of half-cycles (steps 1–4 of the module notes).
+
+    ``tc`` holds the crossing times (samples), ``d`` the half-cycle lengths
+    between them; ``is_mark``, ``is_space`` and ``weak`` classify each
+    half-cycle (``weak``: no carrier there).
+    """
+
+    tc: np.ndarray
+    d: np.ndarray
+    is_mark: np.ndarray
+    is_space: np.ndarray
+    weak: np.ndarray
+
+
+@dataclass
+class _Leader:
+    """Where the leader is (half-cycle indices h0 … h1) and what it tells."""
+
+    h0: int
+    h1: int
+    seconds: float
+    speed: float
+    pair: np.ndarray  # first half-cycle of every pair of consecutive spaces
+    run_starts: np.ndarray  # first pair of each run of such pairs
+
+
+def _samples_to_decode(samples, sample_rate) -> tuple[float, np.ndarray]:
+    """Check the rate and the samples; return them as (Hz, float32 array)."""
+    fs = float(sample_rate)
+    if not fs >= 8000.0 or not math.isfinite(fs):
+        raise UnsupportedWavError(f"sample rate {sample_rate} Hz; the decoder needs ≥ 8000 Hz")
+    x = np.asarray(samples, dtype=np.float32).ravel()
+    if x.size < int(MIN_LEADER_S * fs) or not np.all(np.isfinite(x[:: max(1, x.size // 4096)])):
+        if x.size >= int(MIN_LEADER_S * fs) and not np.all(np.isfinite(x)):
+            raise UnsupportedWavError("samples contain NaN or infinity")
+        raise NoLeaderError(f"recording of {x.size / fs:.2f} s is too short to hold a leader")
+    if not np.all(np.isfinite(x)):
+        raise UnsupportedWavError("samples contain NaN or infinity")
+    return fs, x
+
+
+def _crossing_times(x: np.ndarray, fs: float) -> tuple[np.ndarray, np.ndarray]:
+    """Steps 1–3a: band-pass, zero crossings without glitches; returns (y, tc)."""
+    x = x - np.float32(x.mean())
+    y = _bandpass(x, fs)
+    tc = _crossings(y)
+    if tc.size < 100:
+        raise NoLeaderError("no carrier: the recording holds no KCS tones")
+    # Glitches: a spurious pair of crossings inside one half-cycle.
+    mark_half = fs / (2.0 * MARK_HZ)
+    glitch = np.flatnonzero(np.diff(tc) < 0.4 * mark_half)
+    if glitch.size:
+        keep = np.ones(tc.size, dtype=bool)
+        keep[glitch] = False
+        keep[glitch + 1] = False
+        keep[0] = keep[-1] = True
+        tc = tc[keep]
+    if tc.size - 1 < 100:
+        raise NoLeaderError("no carrier: the recording holds no KCS tones")
+    return y, tc
+
+
+def _no_carrier(y: np.ndarray, tc: np.ndarray, d: np.ndarray, fs: float) -> np.ndarray:
+    """Step 3b: half-cycles without carrier.
+
+    RMS level per one-bit window against the typical level; long silences
+    (no crossings for 2.5 space half-cycles) count too.
+    """
+    space_half = fs / (2.0 * SPACE_HZ)
+    win = max(int(fs / BAUD), 1)
+    nwin = max(y.size // win, 1)
+    rms_w = np.sqrt(np.mean(np.square(y[: nwin * win].reshape(nwin, -1), dtype=np.float64), axis=1))
+    loud = rms_w[rms_w > 0.2 * rms_w.max()]
+    ref = float(np.median(loud)) if loud.size else 0.0
+    weak_win = rms_w < 0.4 * ref
+    wi = np.minimum((tc[:-1] // win).astype(np.int64), nwin - 1)
+    return weak_win[wi] | (d > 2.5 * space_half)
+
+
+def _half_cycles(x: np.ndarray, fs: float) -> _HalfCycles:
+    """Steps 1–4: from samples to classified half-cycles."""
+    y, tc = _crossing_times(x, fs)
+    d = np.diff(tc)
+    weak = _no_carrier(y, tc, d, fs)
+    # Mark/space with a two-means refinement of the threshold.
+    thr = math.sqrt((fs / (2.0 * MARK_HZ)) * (fs / (2.0 * SPACE_HZ)))
+    for _ in range(2):
+        m, s = d[(d < thr) & ~weak], d[(d >= thr) & ~weak]
+        if m.size == 0 or s.size == 0:
+            break
+        thr = math.sqrt(float(np.median(m)) * float(np.median(s)))
+    return _HalfCycles(tc, d, (d < thr) & ~weak, (d >= thr) & ~weak, weak)
+
+
+def _find_leader(hc: _HalfCycles, fs: float) -> _Leader:
+    """Step 5a: the first ≥ 0.9 s of mark with no space pair and no carrier loss."""
+    pair = np.flatnonzero(hc.is_space[:-1] & hc.is_space[1:])
+    run_starts = pair[np.concatenate([[True], np.diff(pair) > 1])] if pair.size else pair
+    events = np.union1d(run_starts, np.flatnonzero(hc.weak))
+    edges_t = np.concatenate([[hc.tc[0]], hc.tc[events], [hc.tc[-1]]])
+    lengths = np.diff(edges_t) / fs
+    for r in np.flatnonzero(lengths >= MIN_LEADER_S):
+        h0 = 0 if r == 0 else events[r - 1] + 1
+        h1 = events[r] if r < events.size else hc.d.size
+        seg_mark = hc.is_mark[h0:h1]
+        if seg_mark.size and seg_mark.mean() > 0.9:
+            break
+    else:
+        raise NoLeaderError("no leader: no stretch of ≥ 0.9 s of mark tone before the data")
+    seconds = float((hc.tc[h1] - hc.tc[h0]) / fs)
+    med_mark = float(np.median(hc.d[h0:h1][hc.is_mark[h0:h1]]))
+    speed = fs / (2.0 * MARK_HZ) / med_mark
+    return _Leader(h0, h1, seconds, speed, pair, run_starts)
+
+
+def _leader_warnings(leader: _Leader) -> list:
+    """Warnings about a short leader or a tape speed beyond ±5 %."""
+    warnings = []
+    if leader.seconds < NOMINAL_LEADER_S / leader.speed - 0.05:
+        warnings.append(f"leader only {leader.seconds:.2f} s (the unit writes ≥ 5 s)")
+    if abs(leader.speed - 1.0) > 0.055:
+        warnings.append(f"tape speed {100 * (leader.speed - 1):+.1f} % off nominal (beyond ±5 %)")
+    return warnings
+
+
+class _BitClock:
+    """Step 5b: half-cycle positions counted in bit units, with prefix sums.
+
+    ``P[h]`` is where half-cycle ``h`` starts (bits), ``M`` the mark measure
+    before it, ``W`` the number of carrier-less half-cycles before it.
+    """
+
+    def __init__(self, hc: _HalfCycles, leader: _Leader, fs: float):
+        mark_half = fs / (2.0 * MARK_HZ)
+        w = np.where(hc.is_space, 1.0 / 8.0, 1.0 / 16.0)
+        w[hc.weak] = hc.d[hc.weak] / (16.0 * mark_half / leader.speed)
+        self.w, self.is_mark = w, hc.is_mark
+        self.P = np.concatenate([[0.0], np.cumsum(w)])
+        self.M = np.concatenate([[0.0], np.cumsum(w * hc.is_mark)])
+        self.W = np.concatenate([[0], np.cumsum(hc.weak)])
+        self.H = hc.d.size
+        self.end = float(self.P[-1])
+
+    def mark_measure(self, xs: np.ndarray) -> np.ndarray:
+        """How much mark there is before each position ``xs`` (bit units)."""
+        h = np.clip(np.searchsorted(self.P, xs, side="right") - 1, 0, self.H - 1)
+        return self.M[h] + np.clip(xs - self.P[h], 0.0, self.w[h]) * self.is_mark[h]
+
+
+def _read_frames(hc: _HalfCycles, leader: _Leader, clock: _BitClock):
+    """Step 5c: every frame after the leader; returns (data, framing, search).
+
+    ``search`` is the bit position from which the next start bit would have
+    been looked for.
+    """
+    h1 = leader.h1
+    P, W, H, p_end = clock.P, clock.W, clock.H, clock.end
+    # Frame starts: space half-cycle pairs that follow a mark half-cycle.
+    prev_mark = np.concatenate([[False], hc.is_mark[:-1]])
+    cand = np.flatnonzero(hc.is_space[:-1] & hc.is_space[1:] & prev_mark[:-1])
+    cand = cand[cand >= h1 - 1]
+    cand_pos = P[cand].tolist()
+    slots = np.arange(12, dtype=np.float64)
+    data = bytearray()
+    framing = []
+    search = P[max(h1 - 1, 0)]
+    k = bisect_left(cand_pos, search)
+    prev_end = h1  # half-cycle index where the leader or the previous frame ended
+    while k < len(cand_pos):
+        p0 = cand_pos[k]
+        if p0 + 10.5 > p_end:
+            raise TruncatedTapeError(len(data), bytes(data), "the recording ends")
+        hs, he = cand[k], min(np.searchsorted(P, p0 + 11.0), H)
+        if W[he] - W[hs] > 0:
+            raise TruncatedTapeError(len(data), bytes(data), "the carrier drops out")
+        if W[hs] - W[prev_end] > 0:
+            raise TruncatedTapeError(
+                len(data), bytes(data), "the carrier drops out (whole bytes may be lost)"
+            )
+        frac = np.diff(clock.mark_measure(p0 + slots))
+        frac[10] = frac[10] / max(min(1.0, p_end - p0 - 10.0), 1e-9)
+        if frac[0] >= 0.5:  # not a start bit after all
+            k = bisect_left(cand_pos, p0 + 0.5, lo=k + 1)
+            continue
+        bits = frac[1:9] > 0.5
+        data.append(int(np.dot(bits, 1 << np.arange(8))))
+        if not (frac[9] > 0.5 and frac[10] > 0.5):
+            framing.append(len(data) - 1)
+        prev_end = he
+        search = p0 + 9.5
+        k = bisect_left(cand_pos, search, lo=k + 1)
+    return data, framing, search
+
+
 def decode_samples(samples, sample_rate) -> DecodeResult:
     """Decode KCS tones given as an array of samples.
 
@@ -188,142 +384,21 @@ def decode_samples(samples, sample_rate) -> DecodeResult:
     UnsupportedWavError
         ``sample_rate`` below 8000 Hz.
     """
-    fs = float(sample_rate)
-    if not fs >= 8000.0 or not math.isfinite(fs):
-        raise UnsupportedWavError(f"sample rate {sample_rate} Hz; the decoder needs ≥ 8000 Hz")
-    x = np.asarray(samples, dtype=np.float32).ravel()
-    if x.size < int(MIN_LEADER_S * fs) or not np.all(np.isfinite(x[:: max(1, x.size // 4096)])):
-        if x.size >= int(MIN_LEADER_S * fs) and not np.all(np.isfinite(x)):
-            raise UnsupportedWavError("samples contain NaN or infinity")
-        raise NoLeaderError(f"recording of {x.size / fs:.2f} s is too short to hold a leader")
-    if not np.all(np.isfinite(x)):
-        raise UnsupportedWavError("samples contain NaN or infinity")
-    x = x - np.float32(x.mean())
-    y = _bandpass(x, fs)
-    tc = _crossings(y)
-    if tc.size < 100:
-        raise NoLeaderError("no carrier: the recording holds no KCS tones")
-
-    # Glitches: a spurious pair of crossings inside one half-cycle.
-    mark_half = fs / (2.0 * MARK_HZ)
-    space_half = fs / (2.0 * SPACE_HZ)
-    d = np.diff(tc)
-    glitch = np.flatnonzero(d < 0.4 * mark_half)
-    if glitch.size:
-        keep = np.ones(tc.size, dtype=bool)
-        keep[glitch] = False
-        keep[glitch + 1] = False
-        keep[0] = keep[-1] = True
-        tc = tc[keep]
-        d = np.diff(tc)
-    if d.size < 100:
-        raise NoLeaderError("no carrier: the recording holds no KCS tones")
-
-    # Carrier check: RMS level per one-bit window against the typical level;
-    # long silences (no crossings for 2.5 space half-cycles) count too.
-    win = max(int(fs / BAUD), 1)
-    nwin = max(y.size // win, 1)
-    rms_w = np.sqrt(np.mean(np.square(y[: nwin * win].reshape(nwin, -1), dtype=np.float64), axis=1))
-    loud = rms_w[rms_w > 0.2 * rms_w.max()]
-    ref = float(np.median(loud)) if loud.size else 0.0
-    weak_win = rms_w < 0.4 * ref
-    wi = np.minimum((tc[:-1] // win).astype(np.int64), nwin - 1)
-    weak = weak_win[wi] | (d > 2.5 * space_half)
-
-    # Mark/space with a two-means refinement of the threshold.
-    thr = math.sqrt(mark_half * space_half)
-    for _ in range(2):
-        m, s = d[(d < thr) & ~weak], d[(d >= thr) & ~weak]
-        if m.size == 0 or s.size == 0:
-            break
-        thr = math.sqrt(float(np.median(m)) * float(np.median(s)))
-    is_space = (d >= thr) & ~weak
-    is_mark = (d < thr) & ~weak
-
-    # Leader: ≥ 0.9 s of mark, without a pair of consecutive space
-    # half-cycles and without a loss of carrier.
-    pair = np.flatnonzero(is_space[:-1] & is_space[1:])
-    run_starts = pair[np.concatenate([[True], np.diff(pair) > 1])] if pair.size else pair
-    events = np.union1d(run_starts, np.flatnonzero(weak))
-    edges_t = np.concatenate([[tc[0]], tc[events], [tc[-1]]])
-    lengths = np.diff(edges_t) / fs
-    long_runs = np.flatnonzero(lengths >= MIN_LEADER_S)
-    leader_idx = None
-    for r in long_runs:
-        h0 = 0 if r == 0 else events[r - 1] + 1
-        h1 = events[r] if r < events.size else d.size
-        seg_mark = is_mark[h0:h1]
-        if seg_mark.size and seg_mark.mean() > 0.9:
-            leader_idx = (h0, h1)
-            break
-    if leader_idx is None:
-        raise NoLeaderError("no leader: no stretch of ≥ 0.9 s of mark tone before the data")
-    h0, h1 = leader_idx
-    leader_s = float((tc[h1] - tc[h0]) / fs)
-    med_mark = float(np.median(d[h0:h1][is_mark[h0:h1]]))
-    speed = mark_half / med_mark
-    warnings = []
-    if leader_s < NOMINAL_LEADER_S / speed - 0.05:
-        warnings.append(f"leader only {leader_s:.2f} s (the unit writes ≥ 5 s)")
-    if abs(speed - 1.0) > 0.055:
-        warnings.append(f"tape speed {100 * (speed - 1):+.1f} % off nominal (beyond ±5 %)")
-
-    # Count positions in bit units; mark measure prefix; weak prefix.
-    w = np.where(is_space, 1.0 / 8.0, 1.0 / 16.0)
-    w[weak] = d[weak] / (16.0 * mark_half / speed)
-    P = np.concatenate([[0.0], np.cumsum(w)])
-    M = np.concatenate([[0.0], np.cumsum(w * is_mark)])
-    W = np.concatenate([[0], np.cumsum(weak)])
-    H = d.size
-    p_end = float(P[-1])
-
-    # Frame starts: space half-cycle pairs that follow a mark half-cycle.
-    prev_mark = np.concatenate([[False], is_mark[:-1]])
-    cand = np.flatnonzero(is_space[:-1] & is_space[1:] & prev_mark[:-1])
-    cand = cand[cand >= h1 - 1]
-    cand_pos = P[cand].tolist()
-
-    def mark_measure(xs):
-        h = np.clip(np.searchsorted(P, xs, side="right") - 1, 0, H - 1)
-        return M[h] + np.clip(xs - P[h], 0.0, w[h]) * is_mark[h]
-
-    slots = np.arange(12, dtype=np.float64)
-    data = bytearray()
-    framing = []
-    search = P[max(h1 - 1, 0)]
-    k = bisect_left(cand_pos, search)
-    prev_end = h1  # half-cycle index where the leader or the previous frame ended
-    while k < len(cand_pos):
-        p0 = cand_pos[k]
-        if p0 + 10.5 > p_end:
-            raise TruncatedTapeError(len(data), bytes(data), "the recording ends")
-        hs, he = cand[k], min(np.searchsorted(P, p0 + 11.0), H)
-        if W[he] - W[hs] > 0:
-            raise TruncatedTapeError(len(data), bytes(data), "the carrier drops out")
-        if W[hs] - W[prev_end] > 0:
-            raise TruncatedTapeError(
-                len(data), bytes(data), "the carrier drops out (whole bytes may be lost)"
-            )
-        frac = np.diff(mark_measure(p0 + slots))
-        frac[10] = frac[10] / max(min(1.0, p_end - p0 - 10.0), 1e-9)
-        if frac[0] >= 0.5:  # not a start bit after all
-            k = bisect_left(cand_pos, p0 + 0.5, lo=k + 1)
-            continue
-        bits = frac[1:9] > 0.5
-        data.append(int(np.dot(bits, 1 << np.arange(8))))
-        if not (frac[9] > 0.5 and frac[10] > 0.5):
-            framing.append(len(data) - 1)
-        prev_end = he
-        search = p0 + 9.5
-        k = bisect_left(cand_pos, search, lo=k + 1)
+    fs, x = _samples_to_decode(samples, sample_rate)
+    hc = _half_cycles(x, fs)
+    leader = _find_leader(hc, fs)
+    warnings = _leader_warnings(leader)
+    clock = _BitClock(hc, leader, fs)
+    data, framing, search = _read_frames(hc, leader, clock)
     # A start bit in the last frame-length of the recording that never became a
     # byte: the recording ends inside that frame.
-    late = pair[(P[pair] >= search) & (P[pair] > p_end - 11.0)]
-    if late.size and (data or leader_idx is not None):
+    pair = leader.pair
+    if np.any((clock.P[pair] >= search) & (clock.P[pair] > clock.end - 11.0)):
         raise TruncatedTapeError(len(data), bytes(data), "the recording ends")
-    if not data and h0 > 0 and run_starts.size and run_starts[0] < h0:
+    starts = leader.run_starts
+    if not data and leader.h0 > 0 and starts.size and starts[0] < leader.h0:
         raise NoLeaderError(
             "no leader: tones with data come before the first ≥ 0.9 s "
             "of mark, and nothing decodes after it"
         )
-    return DecodeResult(bytes(data), framing, speed, leader_s, warnings)
+    return DecodeResult(bytes(data), framing, leader.speed, leader.seconds, warnings)

@@ -15,7 +15,7 @@ This module is both ends of the cassette:
 * :func:`decode_wav` reads *any* standard-conforming KCS recording back
   (see :mod:`masslib.devices.skid_logger.kcs_decode` for how).
 * :func:`read_tape` is the laboratory reader: tape → RAM image →
-  :class:`~masslib.devices.skid_logger.accel_ram.SkidTestRecord`.
+  :class:`~masslib.skidlab.record.SkidTestRecord` (the lab's data format).
 * :func:`tape_channel` distorts a recording the way a cheap cassette
   deck does (speed error, drift, wow, hiss) for tests and the lesson.
 
@@ -31,7 +31,6 @@ import wave
 import numpy as np
 
 from masslib import validate
-from masslib.devices.skid_logger.accel_ram import SkidTestRecord, parse_ram_image
 from masslib.devices.skid_logger.kcs_decode import DecodeResult, decode_samples, read_wav
 from masslib.devices.skid_logger.tape_errors import (
     BadDividerFlagError,
@@ -45,6 +44,7 @@ from masslib.devices.skid_logger.tape_errors import (
     UnsupportedWavError,
     WrongLengthError,
 )
+from masslib.skidlab.record import SkidTestRecord, parse_ram_image
 
 __all__ = [
     "encode_wav",
@@ -252,7 +252,7 @@ def read_tape(path, *, source: str = "tape") -> SkidTestRecord:
     """The laboratory reader: tape → RAM image → :class:`SkidTestRecord`.
 
     Raises any tape error of :func:`decode_wav` and any RAM-image error of
-    :func:`~masslib.devices.skid_logger.accel_ram.parse_ram_image` (no start flag, bad
+    :func:`~masslib.skidlab.record.parse_ram_image` (no start flag, bad
     divider or end flags, wrong length).
     """
     return parse_ram_image(decode_wav(path), source=source)

@@ -5,6 +5,12 @@ so a trainee (or a test) can tell *what* went wrong, and none of them ever
 lets garbage through as data.  All derive from :class:`TapeError`, itself a
 :class:`ValueError`.
 
+The cassette faults are defined here, beside the tape reader.  The base
+class and the faults of the RAM image belong to the laboratory's data
+format and are defined in :mod:`masslib.skidlab.record`; they are imported
+here (the very same classes), so ``except tape_errors.RamImageError`` and
+``except masslib.skidlab.record.RamImageError`` catch the same thing.
+
 =========================  =================================================
 exception                  raised when
 =========================  =================================================
@@ -15,18 +21,25 @@ exception                  raised when
                            the byte offsets and the bytes as decoded
 ``TruncatedTapeError``     the recording ends, or the carrier drops out,
                            inside a frame; carries the bytes before it
-``NoStartFlagError``       no FBh start-of-data flag anywhere
-``BadDividerFlagError``    offset 1003 from the FBh flag is not FFh
-``BadEndFlagsError``       offsets 3008–3009 are not FF FF
-``WrongLengthError``       fewer than 3010 bytes from the FBh flag
+``NoStartFlagError``       no FBh start-of-data flag anywhere (skidlab)
+``BadDividerFlagError``    offset 1003 from the FBh flag is not FFh (skidlab)
+``BadEndFlagsError``       offsets 3008–3009 are not FF FF (skidlab)
+``WrongLengthError``       fewer than 3010 bytes from the FBh flag (skidlab)
 =========================  =================================================
 """
 
 from __future__ import annotations
 
+from collections.abc import Iterable
 
-class TapeError(ValueError):
-    """Base class of every cassette and RAM-image fault."""
+from masslib.skidlab.record import (
+    BadDividerFlagError,
+    BadEndFlagsError,
+    NoStartFlagError,
+    RamImageError,
+    TapeError,
+    WrongLengthError,
+)
 
 
 class UnsupportedWavError(TapeError):
@@ -49,7 +62,7 @@ class FramingError(TapeError):
         trainee can look at them, but they must not be trusted).
     """
 
-    def __init__(self, offsets, data: bytes):
+    def __init__(self, offsets: Iterable[int], data: bytes) -> None:
         self.offsets = list(offsets)
         self.data = bytes(data)
         shown = ", ".join(str(o) for o in self.offsets[:10])
@@ -71,7 +84,7 @@ class TruncatedTapeError(TapeError):
         The complete bytes decoded before it.
     """
 
-    def __init__(self, offset: int, data: bytes, why: str = "recording ends"):
+    def __init__(self, offset: int, data: bytes, why: str = "recording ends") -> None:
         self.offset = int(offset)
         self.data = bytes(data)
         super().__init__(
@@ -80,21 +93,15 @@ class TruncatedTapeError(TapeError):
         )
 
 
-class RamImageError(TapeError):
-    """Base class of faults in the decoded RAM image (flags, length)."""
-
-
-class NoStartFlagError(RamImageError):
-    """No FBh start-of-data flag in the decoded bytes."""
-
-
-class BadDividerFlagError(RamImageError):
-    """Offset 1003 from the start flag is not the FFh divider."""
-
-
-class BadEndFlagsError(RamImageError):
-    """Offsets 3008 and 3009 from the start flag are not FF FF."""
-
-
-class WrongLengthError(RamImageError):
-    """Fewer bytes than the 3010 of a Fig. 6-12 dump follow the start flag."""
+__all__ = [
+    "TapeError",
+    "UnsupportedWavError",
+    "NoLeaderError",
+    "FramingError",
+    "TruncatedTapeError",
+    "RamImageError",
+    "NoStartFlagError",
+    "BadDividerFlagError",
+    "BadEndFlagsError",
+    "WrongLengthError",
+]

@@ -12,10 +12,15 @@ from functools import lru_cache
 
 import numpy as np
 
-from masslib.devices.skid_logger.accel_physics import FT_PER_PULSE, PULSES_PER_S_PER_MPH
-from masslib.devices.skid_logger.accel_ram import N_SAMPLES, SAMPLE_INTERVAL_S, SkidTestRecord
 from masslib.grading.spec import Exercise, Hint, Part
 from masslib.skidlab import analysis as skid
+from masslib.skidlab.record import (
+    FT_PER_PULSE,
+    N_SAMPLES,
+    PULSES_PER_S_PER_MPH,
+    SAMPLE_INTERVAL_S,
+    SkidTestRecord,
+)
 from masslib.units import FT_S_PER_MPH, G_FT_S2
 
 DATA = {"zero_g": 0x0A, "one_g": 0x96, "excess_counts": 96, "duration_s": 2.40, "displayed_mph": 38}
