@@ -12,17 +12,17 @@ import os
 import time
 
 from masslib.cases import broadside
-from masslib.studies import fit
+from masslib.cases.broadside_studies import fit_broadside
 
 
 def main():
     case = broadside()
-    fit.fit_broadside(case)  # compile / load the numba cache
+    fit_broadside(case)  # compile / load the numba cache
     times = []
     c0 = time.process_time()
     for _ in range(3):
         t0 = time.perf_counter()
-        res = fit.fit_broadside(case)
+        res = fit_broadside(case)
         times.append(time.perf_counter() - t0)
     cpu = (time.process_time() - c0) / 3
     best = res.best
@@ -48,6 +48,7 @@ def main():
     v = res.impact.impact_speed_mph
     print(f"  chained CRASH: impact speeds {v[0]:.2f} and {v[1]:.2f} mph (Table 5-10: 68.2, 4.78)")
     print(f"  verdict: {res.verdict}")
+    print("  (a consistency check: the scene's rest positions are where the Table 5-9 runs stop)")
     print(f"  (load average {os.getloadavg()[0]:.2f} on {os.cpu_count()} cores)")
     return 0
 

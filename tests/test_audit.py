@@ -106,16 +106,29 @@ def test_explain_impact_lists_every_crash_input_with_source():
 
 
 def test_explain_broadside_with_and_without_fit():
-    from masslib.studies import fit
+    from masslib.cases.broadside_studies import explain_broadside, fit_broadside
 
-    parts = audit.explain_broadside()
+    parts = explain_broadside()
     assert len(parts) == 4
     assert "Table 5-9" in parts[3].explain()
-    r = fit.fit_broadside()
-    parts = audit.explain_broadside(fit_result=r)
+    r = fit_broadside()
+    parts = explain_broadside(fit_result=r)
     text = parts[3].explain()
     assert "fitted" in text and "Ford rear wheels locked" in text
+    assert "measured: Table 5-5" in text  # the case's sources reach the generic explanation
     assert parts[0] == pytest.approx(44.0, abs=0.1)
+    # the generic part: CRASH on any fit, the fitted inputs named as fitted
+    ex = audit.explain_fit_impact(r)
+    assert ex.result is r.impact
+    by = {i.name: i.source for i in ex.inputs}
+    assert by["post_speed_mph"].startswith("fitted") and by["mass"].startswith("measured")
+
+
+def test_explain_broadside_old_name_warns():
+    from masslib.cases import broadside_studies
+
+    with pytest.warns(DeprecationWarning, match="broadside_studies"):
+        assert audit.explain_broadside is broadside_studies.explain_broadside
 
 
 def test_explain_skid_analysis_and_onset_estimate():

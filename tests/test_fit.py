@@ -1,15 +1,24 @@
-"""Automatic fitting (issue 7): broadside from a cold start, synthetic recovery, bad input."""
+"""Automatic fitting (issue 7): broadside consistency, synthetic recovery, bad input.
+
+The broadside scene's rest positions were placed where the Table 5-9 runs
+stop, so fitting it back to Table 5-9 is a consistency check.  The
+synthetic cases below are built by a forward calculation with known truth
+(and, for the two-car case, noise), so recovering the truth is a test.
+"""
 
 import math
+import warnings
 
 import numpy as np
 import pytest
 
 from masslib.cases import broadside
-from masslib.physics import trajectory
+from masslib.cases import broadside_studies as bs
+from masslib.physics import handcalc, trajectory
 from masslib.physics.vehicle import Vehicle
 from masslib.studies import fit
 from masslib.studies.fit import RestMeasurement, SeparationState
+from masslib.units import in_s_to_mph, mph_to_in_s
 
 CAR = Vehicle.from_mass(
     name="synthetic car",
@@ -26,13 +35,14 @@ CAR = Vehicle.from_mass(
 
 @pytest.fixture(scope="module")
 def broadside_fit():
-    return fit.fit_broadside()
+    return bs.fit_broadside()
 
 
-def test_broadside_cold_start_reaches_scene_rest_positions(broadside_fit):
-    # cold start: eq 5-1 hand-calculation speeds 44.0 and 42.3 mph
+def test_broadside_fit_is_consistent_with_the_reconstructed_scene(broadside_fit):
+    # consistency check, not recovery: the scene's rest positions are where the
+    # Table 5-9 runs stop.  Cold start: eq 5-1 hand-calculation speeds 44.0 and 42.3 mph
     case = broadside()
-    start = fit.cold_start(case)
+    start = bs.cold_start(case)
     assert start[0].speed_mph == pytest.approx(44.0, abs=0.1)
     assert start[1].speed_mph == pytest.approx(42.3, abs=0.1)
     best = broadside_fit.best
@@ -55,7 +65,8 @@ def test_broadside_verdict_ford_rear_wheels_must_be_locked(broadside_fit):
 
 
 def test_broadside_fit_chains_into_crash_near_table_5_10(broadside_fit):
-    # Table 5-9 separation (30, 40 mph; -11, 25 deg/s) and Table 5-10 impact speeds (68.2, 4.78)
+    # consistency check (the scene was built from these runs): Table 5-9 separation
+    # (30, 40 mph; -11, 25 deg/s) and Table 5-10 impact speeds (68.2, 4.78)
     best = broadside_fit.best
     assert best.separation[0].speed_mph == pytest.approx(30.0, abs=0.2)
     assert best.separation[1].speed_mph == pytest.approx(40.0, abs=0.2)
@@ -82,9 +93,9 @@ def test_zero_yaw_cold_start_lands_on_the_other_branch():
     # rest positions alone admit a second separation state; the impact-point condition
     # shows it up (larger residual), and CRASH then gives a very different Ford speed
     case = broadside()
-    r = fit.fit_broadside(
-        start=fit.cold_start(case, yaw="zero"),
-        hypotheses={"locked": fit.FORD_REAR_HYPOTHESES["Ford rear wheels locked"]},
+    r = bs.fit_broadside(
+        start=bs.cold_start(case, yaw="zero"),
+        hypotheses={"locked": bs.FORD_REAR_HYPOTHESES["Ford rear wheels locked"]},
     )
     assert max(r.best.miss_ft) < 1.0
     assert r.best.max_sigma > 0.5
@@ -171,24 +182,24 @@ def test_conflicting_constraints():
     case = broadside()
     # crossed bounds: a clear error
     with pytest.raises(ValueError, match="lower bound must be below"):
-        fit.fit_broadside(bounds={"speed_mph": (60.0, 50.0)})
+        bs.fit_broadside(bounds={"speed_mph": (60.0, 50.0)})
     # a start outside the bounds
     with pytest.raises(ValueError, match="outside the bounds"):
-        fit.fit_broadside(bounds={"speed_mph": (50.0, 60.0)})
+        bs.fit_broadside(bounds={"speed_mph": (50.0, 60.0)})
     # bounds that exclude every solution: flagged as a poor fit
     start = [
         SeparationState(55.0, s.velocity_direction_deg, s.yaw_rate_deg_s)
-        for s in fit.cold_start(case)
+        for s in bs.cold_start(case)
     ]
-    r = fit.fit_broadside(
+    r = bs.fit_broadside(
         start=start,
         bounds={"speed_mph": (50.0, 60.0)},
-        hypotheses={"locked": fit.FORD_REAR_HYPOTHESES["Ford rear wheels locked"]},
+        hypotheses={"locked": bs.FORD_REAR_HYPOTHESES["Ford rear wheels locked"]},
     )
     assert r.poor and "POOR FIT" in str(r)
     # an impact point 30 ft to the side of the impulse line conflicts with the rest positions
-    r = fit.fit_broadside(
-        hypotheses={"locked": fit.FORD_REAR_HYPOTHESES["Ford rear wheels locked"]},
+    r = bs.fit_broadside(
+        hypotheses={"locked": bs.FORD_REAR_HYPOTHESES["Ford rear wheels locked"]},
         impact_point_ft=(30.0, 0.0),
     )
     assert r.poor
@@ -222,3 +233,121 @@ def test_bad_call_raises():
             [dict(run, tractive_effort_pct=-100.0)], [meas], [(30.0, 0.0, 0.0)]
         ).best.max_sigma
     )
+
+
+VAN = Vehicle.from_mass(
+    name="synthetic van",
+    mass=12.5,
+    a_in=52.0,
+    b_in=66.0,
+    tread_in=64.0,
+    front_bumper_in=90.0,
+    rear_bumper_in=110.0,
+    width_in=78.0,
+    cornering_stiffness_lbf_per_deg=150.0,
+)
+
+
+def _synthetic_two_car_case():
+    """Synthetic: a car (45 mph at 20 deg) hits a van (20 mph at 110 deg).
+
+    Built forward: an impulse of 4000 lbf·s at 40 deg on the van, moment arms
+    -6 and +8 in (eq 4-13), give the separation states; the c.g.s are placed
+    about the impact point (the origin) so that the impulse line through it has
+    those arms.  Nothing here is the broadside's.
+    """
+    hd, vo, f, zeta, arms = (20.0, 110.0), (45.0, 20.0), 4000.0, 40.0, (-6.0, 8.0)
+    u_ = np.array([math.cos(math.radians(zeta)), math.sin(math.radians(zeta))])
+    n_ = np.array([u_[1], -u_[0]])
+    truth, cgs = [], [-7.0 * u_ + arms[0] / 12.0 * n_, 3.0 * u_ - arms[1] / 12.0 * n_]
+    for j, (veh, sgn) in enumerate(((CAR, -1.0), (VAN, 1.0))):
+        a = math.radians(hd[j])
+        v = mph_to_in_s(vo[j]) * np.array([math.cos(a), math.sin(a)]) + sgn * f * u_ / veh.mass
+        truth.append(
+            (
+                in_s_to_mph(float(np.hypot(*v))),
+                math.degrees(math.atan2(v[1], v[0])),
+                math.degrees(arms[j] * f / veh.yaw_inertia),
+            )
+        )
+    runs = [
+        dict(
+            vehicle=CAR,
+            heading_deg=hd[0],
+            x_ft=cgs[0][0],
+            y_ft=cgs[0][1],
+            tractive_effort_pct=-100.0,
+            mu=0.7,
+            c_mu=-0.0002,
+        ),
+        dict(
+            vehicle=VAN,
+            heading_deg=hd[1],
+            x_ft=cgs[1][0],
+            y_ft=cgs[1][1],
+            tractive_effort_pct=(0, 0, -100, -100),
+            steer_deg=(8, 8, 0, 0),
+            mu=0.7,
+            c_mu=-0.0002,
+        ),
+    ]
+    return runs, truth, vo
+
+
+@pytest.mark.parametrize("seed", [1, 20261214])
+def test_synthetic_two_car_case_with_noise_is_recovered(seed):
+    """Synthetic: two cars, a separation state unlike the broadside's, noisy rest data.
+
+    Truth (built forward, see :func:`_synthetic_two_car_case`): the car leaves at
+    about 24.8 mph, 1.7 deg, -32 deg/s, the van at 31.3 mph, 76.9 deg, +38 deg/s
+    (the broadside: 30 and 40 mph, -11 and 25 deg/s).  TRAJECT runs them to rest;
+    the rest positions get seeded normal noise of 0.5 ft and the rest headings
+    2 deg, the stated uncertainties of the measurements.  The fit starts cold:
+    eq 5-1 speeds over the straight distance, each velocity aimed at its noisy
+    rest position, yaw rates through the impact point.
+
+    Tolerance: the noise moves the best-fitting state by about the fit's own
+    standard deviation ``param_sd`` (the measurement uncertainties propagated
+    through the Jacobian, 0.15-0.2 mph here); the recovered separation speeds must
+    lie within 3 of them of the truth (99.7 % for a linear model), and the noise
+    must have moved them at all (the test is not a round trip).  CRASH on the fit
+    must give the impact speeds within 1.5 mph (about 3 sd of the speeds carried
+    through eq 4-11).
+    """
+    runs, truth, impact_speeds = _synthetic_two_car_case()
+    rng = np.random.default_rng(seed)
+    measured, rest = [], []
+    for run, t in zip(runs, truth):
+        tr = trajectory.simulate(
+            **run, speed_mph=t[0], velocity_direction_deg=t[1], yaw_rate_deg_s=t[2]
+        )
+        assert tr.stopped
+        rest.append(tr.rest_position_ft)
+        x, y = np.array(tr.rest_position_ft) + rng.normal(0.0, 0.5, 2)
+        h = tr.rest_heading_deg + rng.normal(0.0, 2.0)
+        measured.append(RestMeasurement((x, y), h, 0.5, 2.0, source="synthetic"))
+    speeds = [
+        handcalc.separation_speed_mph(0.7, math.dist(p, (r["x_ft"], r["y_ft"])))
+        for p, r in zip(rest, runs)
+    ]
+    start = fit.aimed_start(runs, measured, speeds, impact_point_ft=(0.0, 0.0))
+    assert abs(start[1].speed_mph - truth[1][0]) > 2.0  # a cold start, not the answer
+    r = fit.fit_separation(runs, measured, start, impact_point_ft=(0.0, 0.0))
+    assert r.decided and not r.poor
+    best = r.best
+    for j in (0, 1):
+        got = best.separation[j].speed_mph
+        sd = best.param_sd[j, 0]
+        assert 0.0 < sd < 0.5  # the data determine the speed well
+        assert abs(got - truth[j][0]) <= 3.0 * sd
+        assert abs(got - truth[j][0]) > 1e-4  # the noise did move it: no round trip
+        assert abs(r.impact.impact_speed_mph[j] - impact_speeds[j]) < 1.5
+
+
+def test_broadside_names_moved_and_the_old_ones_warn():
+    for name in ("fit_broadside", "cold_start", "broadside_runs", "FORD_REAR_HYPOTHESES"):
+        with pytest.warns(DeprecationWarning, match="broadside_studies"):
+            assert getattr(fit, name) is getattr(bs, name)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        from masslib.studies.fit import fit_separation  # noqa: F401  (no warning)

@@ -151,3 +151,65 @@ def test_crash_screen_lines_show_table_5_10(result):
     text = str(result)
     assert "68.20" in text and "4.78" in text and "0.158" in text
     assert REPORT["table_5_10"]["impulse_lbf_s"] == 6721.4
+
+
+def test_vectorised_crash_equals_solve_impact_sample_by_sample(case):
+    import numpy as np
+
+    from masslib.physics.impact import solve_impact_many
+
+    rng = np.random.default_rng(4)
+    n = 300
+    kw = dict(
+        mass=np.column_stack([rng.uniform(5, 15, n), rng.uniform(5, 15, n)]),
+        yaw_inertia=(case.chevrolet.yaw_inertia, case.ford.yaw_inertia),
+        post_speed_mph=np.column_stack([rng.uniform(0, 60, n), rng.uniform(0, 60, n)]),
+        post_direction_deg=np.column_stack([rng.uniform(-180, 180, n), rng.uniform(0, 360, n)]),
+        post_yaw_rate_deg_s=np.column_stack([rng.uniform(-90, 90, n), rng.uniform(-90, 90, n)]),
+        heading_deg=np.column_stack([rng.uniform(60, 120, n), rng.uniform(150, 210, n)]),
+        pre_yaw_rate_deg_s=np.column_stack([rng.uniform(-5, 5, n), np.zeros(n)]),
+    )
+    many = solve_impact_many(**kw)
+    assert many.ok.all() and len(many) == n
+    for k in range(n):
+        one = solve_impact(
+            **{key: (tuple(v[k]) if np.ndim(v) == 2 else v) for key, v in kw.items()}
+        )
+        for name in (
+            "impact_speed_mph",
+            "moment_arm_in",
+            "delta_v_mph",
+            "impulse_lbf_s",
+            "impulse_components_lbf_s",
+            "impulse_direction_deg",
+            "restitution_report",
+            "restitution_normal",
+            "energy_loss_ft_lbf",
+        ):
+            np.testing.assert_allclose(
+                getattr(many, name)[k], getattr(one, name), rtol=1e-12, atol=1e-9, err_msg=name
+            )
+
+
+def test_vectorised_crash_flags_or_raises_bad_impacts(case):
+    import numpy as np
+
+    from masslib.physics.impact import solve_impact_many
+
+    kw = dict(
+        mass=(case.chevrolet.mass, case.ford.mass),
+        yaw_inertia=(case.chevrolet.yaw_inertia, case.ford.yaw_inertia),
+        post_speed_mph=[(30.0, 40.0), (30.0, 250.0), (30.0, 40.0)],
+        post_direction_deg=case.scene.post_direction_deg,
+        post_yaw_rate_deg_s=(-11.0, 25.0),
+        heading_deg=[(90.0, 182.0), (90.0, 182.0), (90.0, 90.5)],
+    )
+    res = solve_impact_many(invalid="nan", **kw)
+    assert res.ok.tolist() == [True, False, False]
+    assert np.isnan(res.impact_speed_mph[1:]).all()
+    assert res.impact_speed_mph[0] == pytest.approx(case.crash().impact_speed_mph)
+    with pytest.raises(ValueError, match=r"post_speed_mph\[1\].*\[0, 200\] mph"):
+        solve_impact_many(**kw)
+    kw["post_speed_mph"] = (30.0, 40.0)
+    with pytest.raises(SingularImpactError, match=r"heading_deg\[2\]"):
+        solve_impact_many(**kw)

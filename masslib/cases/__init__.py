@@ -3,6 +3,8 @@
 ``broadside()``      the chapter V broadside collision (Tables 5-5 … 5-10)
 ``skid_site_one()``, ``skid_site_two()``   emulated June 1982 skid tests (chapter VI)
 ``broadside_session()``  the chapter V workstation session, replayed
+``fit_broadside()``, ``broadside_study()``, ``explain_broadside()``  its studies
+(:mod:`masslib.cases.broadside_studies`)
 """
 
 from masslib.cases.broadside import REPORT, BroadsideCase, BroadsideScene, broadside
@@ -15,6 +17,15 @@ _LAZY = {
     "REPORT_TABLE_6_3": "masslib.cases.skidtest",
     "broadside_session": "masslib.cases.session",
 }
+for _name in (
+    "fit_broadside",
+    "cold_start",
+    "broadside_inputs",
+    "broadside_chain",
+    "broadside_study",
+    "explain_broadside",
+):
+    _LAZY[_name] = "masslib.cases.broadside_studies"
 
 
 def __getattr__(name):

@@ -1,7 +1,7 @@
 """Lesson 13 panel: replay the automatic fit run by run, like the report's manual loop.
 
 An iteration slider steps through the recorded model evaluations of
-:func:`masslib.studies.fit.fit_broadside` (each one a pair of TRAJECT runs); a
+:func:`masslib.cases.broadside_studies.fit_broadside` (each one a pair of TRAJECT runs); a
 toggle switches between the two hypotheses (Ford rear wheels locked or
 free).  The figure shows both paths of that run on the **reconstructed**
 scene and, below, the fit's cost against the run number.
@@ -9,20 +9,23 @@ scene and, below, the fit's cost against the run number.
 
 from __future__ import annotations
 
+from typing import Any
+
 import ipywidgets as widgets
 import numpy as np
 
-from masslib.cases import broadside
+from masslib.cases import BroadsideCase, broadside
+from masslib.cases.broadside_studies import broadside_runs, fit_broadside
 from masslib.interactive.broadside import outside_legend, plot_run, plot_scene
 from masslib.interactive.panel import Panel
 from masslib.physics.trajectory import simulate
-from masslib.studies import fit
+from masslib.studies.fit import FitResult, HypothesisFit
 
 
-def replay_run(case, hypothesis_fit, number):
+def replay_run(case: BroadsideCase, hypothesis_fit: HypothesisFit, number: int) -> tuple:
     """TRAJECT histories of both cars for recorded run ``number`` (1-based) of a hypothesis."""
     it = hypothesis_fit.iterations[number - 1]
-    runs = fit.broadside_runs(case)
+    runs = broadside_runs(case)
     out = []
     for j in (0, 1):
         kw = dict(runs[j], **hypothesis_fit.overrides[j])
@@ -43,7 +46,7 @@ def replay_run(case, hypothesis_fit, number):
 class FittingPanel(Panel):
     """Fit replay; ``last`` holds (FitIteration, [traj_chevrolet, traj_ford])."""
 
-    def __init__(self, case, result, controls):
+    def __init__(self, case: BroadsideCase, result: FitResult, controls: dict[str, Any]):
         self.case = case
         self.result = result
         self.last = None
@@ -83,8 +86,10 @@ class FittingPanel(Panel):
         )
 
 
-def build_fitting_panel(result=None, case=None) -> FittingPanel:
-    """Replay panel for a broadside fit (runs :func:`masslib.studies.fit.fit_broadside` if not given).
+def build_fitting_panel(
+    result: FitResult | None = None, case: BroadsideCase | None = None
+) -> FittingPanel:
+    """Replay panel for a broadside fit (run by ``fit_broadside`` if ``result`` is not given).
 
     Returns
     -------
@@ -94,7 +99,7 @@ def build_fitting_panel(result=None, case=None) -> FittingPanel:
         trajectories) of the run shown; ``result``: the FitResult.
     """
     case = broadside() if case is None else case
-    result = fit.fit_broadside(case) if result is None else result
+    result = fit_broadside(case) if result is None else result
     labels = list(result.fits)
     nmax = max(len(f.iterations) for f in result.fits.values())
     controls = {

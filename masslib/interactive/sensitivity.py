@@ -3,28 +3,31 @@
 Sliders move one input at a time away from the broadside's nominal values
 (friction on asphalt and grass, C_μ of eq 3-12, the Chevrolet's heading,
 the Ford's measured rest position).  Each change runs the forward chain of
-:mod:`masslib.studies.uncertainty` for one sample: batch TRAJECT for both cars, the
-linearised re-fit of the separation state to the (possibly moved) rest
-positions, a verifying run, and CRASH (eqs 4-11 … 4-13).  The figure
+:mod:`masslib.studies.uncertainty` for one sample: the re-aim of the
+separation state to the (possibly moved) rest positions, batch TRAJECT runs
+of both cars that verify it, and CRASH (eqs 4-11 … 4-13).  The figure
 compares the impact and separation speeds with the nominal ones.
 """
 
 from __future__ import annotations
 
+from typing import Any
+
 import ipywidgets as widgets
 import numpy as np
 
+from masslib.cases.broadside_studies import broadside_chain
 from masslib.interactive.panel import Panel
 from masslib.studies import uncertainty
 
 NAMES = ("Chevrolet (veh 1)", "Ford (veh 2)")
 
 
-def what_if(chain, **changes):
+def what_if(chain: uncertainty.Chain, **changes: float) -> tuple:
     """Impact speeds (mph), separation states and misses for one set of changed inputs.
 
-    ``changes`` are values (not offsets) for names of
-    :data:`masslib.studies.uncertainty.INPUTS`; the others stay nominal.
+    ``changes`` are values (not offsets) for names of ``chain.inputs``; the
+    others stay nominal.
     """
     s = {k: np.array([v], dtype=float) for k, v in chain.nominal_inputs.items()}
     for k, v in changes.items():
@@ -32,7 +35,7 @@ def what_if(chain, **changes):
             raise ValueError(f"unknown input {k!r}; accepted: {', '.join(s)}")
         s[k] = np.array([float(v)])
     for k, x in s.items():
-        uncertainty._check_values(k, x)
+        uncertainty.check_values(chain, k, x)
     out = uncertainty.forward(chain, s, check=True)
     return out["impact_speed_mph"][0], out["separation"][0], out["miss_ft"][0]
 
@@ -40,7 +43,7 @@ def what_if(chain, **changes):
 class SensitivityPanel(Panel):
     """What-if panel; ``last`` holds (impact speeds, separation (2, 3), miss_ft)."""
 
-    def __init__(self, chain, controls):
+    def __init__(self, chain: uncertainty.Chain, controls: dict[str, Any]):
         self.chain = chain
         self.nominal = what_if(chain)
         self.last = None
@@ -82,7 +85,7 @@ class SensitivityPanel(Panel):
         )
 
 
-def build_sensitivity_panel(chain=None) -> SensitivityPanel:
+def build_sensitivity_panel(chain: uncertainty.Chain | None = None) -> SensitivityPanel:
     """Sliders for μ (asphalt, grass), C_μ, the Chevrolet's heading and the Ford's rest y.
 
     Returns
@@ -91,7 +94,7 @@ def build_sensitivity_panel(chain=None) -> SensitivityPanel:
         ``controls``: mu_asphalt, mu_grass, c_mu, heading_1_deg, rest_y_2_ft;
         ``last``: (impact speeds (2,), separation (2, 3), miss_ft (2,)).
     """
-    chain = uncertainty.build_chain() if chain is None else chain
+    chain = broadside_chain() if chain is None else chain
     nom = chain.nominal_inputs
     style = dict(
         continuous_update=False,

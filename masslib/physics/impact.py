@@ -24,6 +24,8 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
+import numpy as np
+
 from masslib import limits, validate
 from masslib.units import IN_LBF_PER_FT_LBF, RAD_PER_DEG, in_s_to_mph, mph_to_in_s
 
@@ -260,3 +262,174 @@ def recover_post_directions(*, mass, impact_speed_mph, heading_deg, post_speed_m
         )
         out.append((math.degrees(phi1) % 360.0, math.degrees(phi2) % 360.0, imp))
     return out
+
+
+@dataclass(frozen=True)
+class ImpactArrays:
+    """CRASH for N impacts at once: every field an array over the N impacts.
+
+    The fields mean what the same-named fields of :class:`ImpactResult`
+    mean; pairs have shape (N, 2) (vehicle 1, vehicle 2), single values
+    shape (N,).  ``ok`` marks the impacts that could be solved; the others
+    (inputs outside their ranges, near-collinear approach) hold NaN.
+    """
+
+    impact_speed_mph: np.ndarray
+    moment_arm_in: np.ndarray
+    delta_v_mph: np.ndarray
+    impulse_lbf_s: np.ndarray
+    impulse_components_lbf_s: np.ndarray
+    impulse_direction_deg: np.ndarray
+    restitution_report: np.ndarray
+    restitution_normal: np.ndarray
+    energy_loss_ft_lbf: np.ndarray
+    ok: np.ndarray
+
+    def __len__(self) -> int:
+        return int(self.ok.shape[0])
+
+
+def _pairs(name, value, n, limit):
+    """An (n, 2) float array of ``value`` and the mask of rows inside ``limit``."""
+    try:
+        a = np.broadcast_to(np.asarray(value, dtype=float), (n, 2))
+    except ValueError:
+        raise validate.InputError(
+            f"{name} must be a pair (vehicle 1, vehicle 2) or an (N, 2) array in {limit.unit}, "
+            f"got shape {np.shape(value)}"
+        ) from None
+    lo_bad = a <= limit.lo if limit.lo_open else a < limit.lo
+    hi_bad = a >= limit.hi if limit.hi_open else a > limit.hi
+    return a, ~(~np.isfinite(a) | lo_bad | hi_bad).any(axis=1)
+
+
+def _first_bad(name, a, good, limit):
+    k = int(np.flatnonzero(~good)[0])
+    raise validate.InputError(
+        f"{name}[{k}] = ({a[k, 0]:g}, {a[k, 1]:g}) {limit.unit}: outside the accepted range "
+        f"{limit.text()} (or not finite)"
+    )
+
+
+def solve_impact_many(
+    *,
+    mass,
+    yaw_inertia,
+    post_speed_mph,
+    post_direction_deg,
+    post_yaw_rate_deg_s,
+    heading_deg,
+    pre_yaw_rate_deg_s=(0.0, 0.0),
+    invalid: str = "raise",
+) -> ImpactArrays:
+    """:func:`solve_impact` for N impacts at once (numpy arrays, no Python loop).
+
+    The same formulas as :func:`solve_impact` (eqs 4-6, 4-11 … 4-13) applied
+    to whole arrays; used by the Monte Carlo study, which needs one CRASH
+    solution per sample.
+
+    Parameters
+    ----------
+    mass, yaw_inertia, post_speed_mph, post_direction_deg, post_yaw_rate_deg_s, heading_deg,
+    pre_yaw_rate_deg_s
+        As for :func:`solve_impact`, each either one pair (the same for every
+        impact) or an (N, 2) array, in the same units (lbf·s²/in,
+        lbf·s²·in, mph, deg, deg/s).
+    invalid : {"raise", "nan"}
+        ``"raise"``: an input outside its range, or a near-collinear
+        approach, raises :class:`~masslib.validate.InputError` (or
+        :class:`SingularImpactError`) naming the first bad impact.
+        ``"nan"``: those impacts get NaN results and ``ok`` False.
+
+    Returns
+    -------
+    ImpactArrays
+    """
+    if invalid not in ("raise", "nan"):
+        raise validate.InputError(f"invalid = {invalid!r}: give 'raise' or 'nan'")
+    args = (mass, yaw_inertia, post_speed_mph, post_direction_deg, post_yaw_rate_deg_s)
+    n = max(
+        int(np.asarray(v).shape[0]) if np.ndim(v) == 2 else 1
+        for v in (*args, heading_deg, pre_yaw_rate_deg_s)
+    )
+    deg = limits.Range(-math.inf, math.inf, "deg")
+    checks = (
+        ("mass", mass, limits.MASS_LBF_S2_IN),
+        ("yaw_inertia", yaw_inertia, limits.YAW_INERTIA_LBF_S2_IN),
+        ("post_speed_mph", post_speed_mph, limits.SPEED_MPH),
+        ("post_direction_deg", post_direction_deg, deg),
+        ("post_yaw_rate_deg_s", post_yaw_rate_deg_s, limits.YAW_RATE_DEG_S),
+        ("heading_deg", heading_deg, deg),
+        ("pre_yaw_rate_deg_s", pre_yaw_rate_deg_s, limits.YAW_RATE_DEG_S),
+    )
+    arrays = []
+    ok = np.ones(n, dtype=bool)
+    for name, value, limit in checks:
+        a, good = _pairs(name, value, n, limit)
+        if invalid == "raise" and not good.all():
+            _first_bad(name, a, good, limit)
+        arrays.append(a)
+        ok &= good
+    m, inertia, vt, dt, wt, th, wo = arrays
+    vin = mph_to_in_s(vt)
+    at = dt * RAD_PER_DEG
+    ut, vtt = vin * np.cos(at), vin * np.sin(at)
+    t = th * RAD_PER_DEG
+    s21 = np.sin(t[:, 1] - t[:, 0])
+    collinear = np.abs(s21) < COLLINEAR_SIN
+    if invalid == "raise" and collinear.any():
+        k = int(np.flatnonzero(collinear)[0])
+        raise SingularImpactError(
+            f"heading_deg[{k}] = ({th[k, 0]:g}, {th[k, 1]:g}) deg: the approach directions are "
+            f"nearly collinear (sin(θ2o − θ1o) = {s21[k]:.4f}, need |sin| ≥ {COLLINEAR_SIN})"
+        )
+    ok &= ~collinear
+    s21 = np.where(ok, s21, 1.0)
+    with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
+        # total momentum after impact = total momentum before (eq 4-6 summed)
+        px = m[:, 0] * ut[:, 0] + m[:, 1] * ut[:, 1]
+        py = m[:, 0] * vtt[:, 0] + m[:, 1] * vtt[:, 1]
+        c1, s1, c2, s2 = np.cos(t[:, 0]), np.sin(t[:, 0]), np.cos(t[:, 1]), np.sin(t[:, 1])
+        v1o = (px * s2 - py * c2) / (m[:, 0] * s21)  # eq 4-11
+        v2o = (py * c1 - px * s1) / (m[:, 1] * s21)
+        u1o, w1o, u2o, w2o = v1o * c1, v1o * s1, v2o * c2, v2o * s2
+        fx = m[:, 1] * (ut[:, 1] - u2o)  # impulse on vehicle 2
+        fy = m[:, 1] * (vtt[:, 1] - w2o)
+        f = np.hypot(fx, fy)  # eq 4-12
+        zeta = np.degrees(np.arctan2(fy, fx))  # eq 4-5
+        fpos = f > 0.0
+        fsafe = np.where(fpos, f, 1.0)
+        h = inertia * (wt - wo) * RAD_PER_DEG / fsafe[:, None]  # eq 4-13
+        h[~fpos] = np.nan
+        dv = np.column_stack(
+            [
+                in_s_to_mph(np.hypot(ut[:, 0] - u1o, vtt[:, 0] - w1o)),
+                in_s_to_mph(np.hypot(ut[:, 1] - u2o, vtt[:, 1] - w2o)),
+            ]
+        )
+        ke_before = 0.5 * (m[:, 0] * v1o**2 + m[:, 1] * v2o**2) + 0.5 * np.sum(
+            inertia * (wo * RAD_PER_DEG) ** 2, axis=1
+        )
+        ke_after = 0.5 * np.sum(m * (ut**2 + vtt**2), axis=1) + 0.5 * np.sum(
+            inertia * (wt * RAD_PER_DEG) ** 2, axis=1
+        )
+        s1o, s2o = in_s_to_mph(v1o), in_s_to_mph(v2o)
+        e_report = np.where(s1o != s2o, (vt[:, 1] - vt[:, 0]) / (s1o - s2o), np.nan)
+        nx, ny = fx / fsafe, fy / fsafe
+        closing = (u2o - u1o) * nx + (w2o - w1o) * ny
+        separating = (ut[:, 1] - ut[:, 0]) * nx + (vtt[:, 1] - vtt[:, 0]) * ny
+        e_normal = np.where(fpos & (closing != 0.0), -separating / closing, np.nan)
+    out = dict(
+        impact_speed_mph=np.column_stack([s1o, s2o]),
+        moment_arm_in=h,
+        delta_v_mph=dv,
+        impulse_lbf_s=f,
+        impulse_components_lbf_s=np.column_stack([fx, fy]),
+        impulse_direction_deg=zeta,
+        restitution_report=e_report,
+        restitution_normal=e_normal,
+        energy_loss_ft_lbf=(ke_before - ke_after) / IN_LBF_PER_FT_LBF,
+    )
+    for v in out.values():
+        v[~ok] = np.nan
+    return ImpactArrays(ok=ok, **out)

@@ -12,8 +12,9 @@ functions keep returning plain floats and :class:`~masslib.physics.impact.Impact
   :func:`masslib.skidlab.analysis.mu_from_skid`;
 * :func:`explain_impact` for a CRASH result (eqs 4-11 … 4-13),
   :func:`explain_skid_analysis` for a skid test, :func:`explain_onset_estimate`
-  for the Fig. 6-33 procedure, and :func:`explain_broadside` for the whole
-  chapter V chain (optionally with a :mod:`masslib.studies.fit` result).
+  for the Fig. 6-33 procedure, and :func:`explain_fit_impact` for CRASH on
+  a :mod:`masslib.studies.fit` result (the broadside's whole chapter V chain
+  is explained by :func:`masslib.cases.broadside_studies.explain_broadside`).
 
 Sources
 -------
@@ -24,7 +25,10 @@ after a colon is detail, e.g. ``"measured: Table 5-5"``.
 
 from __future__ import annotations
 
+import warnings
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
+from typing import Any
 
 from masslib import validate
 from masslib.physics import handcalc
@@ -113,7 +117,26 @@ class Explained(float):
     notes : tuple of str
     """
 
-    def __new__(cls, value, *, quantity, unit, formula, equation, inputs, constants=(), notes=()):
+    quantity: str
+    unit: str
+    formula: str
+    equation: str
+    inputs: tuple
+    constants: tuple
+    notes: tuple
+
+    def __new__(
+        cls,
+        value: float,
+        *,
+        quantity: str,
+        unit: str,
+        formula: str,
+        equation: str,
+        inputs: Sequence[Input],
+        constants: Sequence[str] = (),
+        notes: Sequence[str] = (),
+    ) -> Explained:
         obj = super().__new__(cls, value)
         obj.quantity = quantity
         obj.unit = unit
@@ -158,7 +181,11 @@ def _constant_name(constant):
 
 
 def explained_skid_speed(
-    distance_ft, drag_factor, *, constant=SKID_CONSTANT_EXACT, sources=None
+    distance_ft: float,
+    drag_factor: float,
+    *,
+    constant: float = SKID_CONSTANT_EXACT,
+    sources: Mapping | None = None,
 ) -> Explained:
     """:func:`masslib.physics.handcalc.skid_speed_mph` (eq 6-2, S = √(C·d·f)) with its explanation.
 
@@ -191,7 +218,11 @@ def explained_skid_speed(
 
 
 def explained_drag_factor(
-    speed_mph, distance_ft, *, constant=SKID_CONSTANT_EXACT, sources=None
+    speed_mph: float,
+    distance_ft: float,
+    *,
+    constant: float = SKID_CONSTANT_EXACT,
+    sources: Mapping | None = None,
 ) -> Explained:
     """:func:`masslib.physics.handcalc.drag_factor_from_skid` (eq 6-1, f = S²/(C·d)) explained."""
     f = handcalc.drag_factor_from_skid(speed_mph, distance_ft, constant=constant)
@@ -211,7 +242,11 @@ def explained_drag_factor(
 
 
 def explained_mu_from_skid(
-    speed_mph, length_ft, *, constant=SKID_CONSTANT_EXACT, sources=None
+    speed_mph: float,
+    length_ft: float,
+    *,
+    constant: float = SKID_CONSTANT_EXACT,
+    sources: Mapping | None = None,
 ) -> Explained:
     """:func:`masslib.skidlab.analysis.mu_from_skid` (eqs 6-1/6-2, μ = v²/(C·s)) explained."""
     from masslib.skidlab.analysis import mu_from_skid
@@ -233,7 +268,12 @@ def explained_mu_from_skid(
 
 
 def explained_separation_speed(
-    mu, distance_ft, final_speed_mph=0.0, *, sources=None, g_ft_s2=G_FT_S2
+    mu: float,
+    distance_ft: float,
+    final_speed_mph: float = 0.0,
+    *,
+    sources: Mapping | None = None,
+    g_ft_s2: float = G_FT_S2,
 ) -> Explained:
     """:func:`masslib.physics.handcalc.separation_speed_mph` (eq 5-1) explained."""
     v = handcalc.separation_speed_mph(mu, distance_ft, final_speed_mph, g_ft_s2=g_ft_s2)
@@ -259,8 +299,10 @@ def explained_separation_speed(
     )
 
 
-def explained_weighted_friction(mus, distances_ft, *, sources=None) -> Explained:
-    """:func:`masslib.physics.handcalc.weighted_friction` (chapter V, Ford slide) explained."""
+def explained_weighted_friction(
+    mus: Sequence[float], distances_ft: Sequence[float], *, sources: Mapping | None = None
+) -> Explained:
+    """:func:`masslib.physics.handcalc.weighted_friction` (several surfaces) explained."""
     m = handcalc.weighted_friction(mus, distances_ft)
     return Explained(
         m,
@@ -275,7 +317,7 @@ def explained_weighted_friction(mus, distances_ft, *, sources=None) -> Explained
     )
 
 
-def explained_combined_speed(*speeds_mph, sources=None) -> Explained:
+def explained_combined_speed(*speeds_mph: float, sources: Mapping | None = None) -> Explained:
     """:func:`masslib.physics.handcalc.combined_speed_mph` explained."""
     v = handcalc.combined_speed_mph(*speeds_mph)
     return Explained(
@@ -333,7 +375,7 @@ _IMPACT_INPUTS = (
 )
 
 
-def explain_impact(result, sources=None) -> Explanation:
+def explain_impact(result: Any, sources: Mapping | None = None) -> Explanation:
     """Explain a CRASH :class:`~masslib.physics.impact.ImpactResult` (eqs 4-11 … 4-13).
 
     ``sources`` maps the input names of :func:`masslib.physics.impact.solve_impact`
@@ -369,7 +411,7 @@ def explain_impact(result, sources=None) -> Explanation:
     )
 
 
-def explain_skid_analysis(analysis, sources=None) -> Explanation:
+def explain_skid_analysis(analysis: Any, sources: Mapping | None = None) -> Explanation:
     """Explain a :class:`masslib.skidlab.analysis.SkidAnalysis` (chapter VI laboratory analysis)."""
     a = analysis
     inputs = (
@@ -424,7 +466,7 @@ def explain_skid_analysis(analysis, sources=None) -> Explanation:
     )
 
 
-def explain_onset_estimate(estimate, sources=None) -> Explanation:
+def explain_onset_estimate(estimate: Any, sources: Mapping | None = None) -> Explanation:
     """Explain a Fig. 6-33 :class:`masslib.skidlab.site.OnsetEstimate`."""
     e = estimate
     return Explanation(
@@ -445,75 +487,43 @@ def explain_onset_estimate(estimate, sources=None) -> Explanation:
     )
 
 
-def explain_broadside(case=None, fit_result=None) -> list:
-    """The chapter V chain, every number explained.
+def explain_fit_impact(fit_result: Any, sources: Mapping | None = None) -> Explanation:
+    """Explain CRASH on a fit's best separation state (:class:`masslib.studies.fit.FitResult`).
 
-    Returns a list of explained results: the two eq 5-1 hand calculations,
-    the Ford's weighted friction, and CRASH on the Table 5-9 separation
-    state (sources "reconstructed") or, with ``fit_result`` from
-    :func:`masslib.studies.fit.fit_broadside`, on the fitted state (sources "fitted").
+    The separation speeds, directions and yaw rates get the source
+    "fitted: masslib.studies.fit, hypothesis '…'"; ``sources`` may give the
+    sources of the other CRASH inputs (masses, yaw inertias, headings, …)
+    and may override those too.
     """
-    from masslib.cases import REPORT, broadside
-    from masslib.physics.impact import solve_impact
-
-    case = broadside() if case is None else case
-    e = REPORT["eq_5_1"]
-    mu_f = explained_weighted_friction(
-        e["ford"]["mus"],
-        e["ford"]["fractions"],
-        sources={
-            "mus": "measured: Table 5-7 (asphalt, grass)",
-            "distances_ft": "reconstructed: fractions 2/3, 1/3 of the slide, only the ratio "
-            "matters (chapter V)",
-        },
-    )
-    chev = explained_separation_speed(
-        e["chevrolet"]["mu"],
-        e["chevrolet"]["distance_ft"],
-        sources={
-            "mu": "measured: Table 5-7 asphalt",
-            "distance_ft": "reconstructed: slide length, chapter V",
-        },
-    )
-    ford = explained_separation_speed(
-        float(mu_f),
-        e["ford"]["distance_ft"],
-        sources={
-            "mu": "computed: weighted friction",
-            "distance_ft": "reconstructed: slide length, chapter V",
-        },
-    )
-    if fit_result is None:
-        res = case.crash()
-        kind = "reconstructed: Table 5-9 (the report's manual TRAJECT loop)"
-    else:
-        sep = fit_result.best.separation
-        res = solve_impact(
-            mass=(case.chevrolet.mass, case.ford.mass),
-            yaw_inertia=(case.chevrolet.yaw_inertia, case.ford.yaw_inertia),
-            post_speed_mph=tuple(s.speed_mph for s in sep),
-            post_direction_deg=tuple(s.velocity_direction_deg for s in sep),
-            post_yaw_rate_deg_s=tuple(s.yaw_rate_deg_s for s in sep),
-            heading_deg=case.scene.heading_deg,
+    res = fit_result.impact
+    if res is None:
+        raise validate.InputError(
+            "fit_result has no CRASH result: fit two vehicles (with CRASH) to explain the impact"
         )
-        kind = f"fitted: masslib.studies.fit, hypothesis '{fit_result.best.label}'"
-    crash = explain_impact(
-        res,
-        sources={
-            "mass": "measured: Table 5-5",
-            "yaw_inertia": "assumed: uniform-box estimate m(L²+W²)/12 (not in the report)",
-            "post_speed_mph": kind,
-            "post_direction_deg": (
-                kind
-                if fit_result is not None
-                else "reconstructed: recovered from Tables 5-9 and 5-10"
-            ),
-            "post_yaw_rate_deg_s": kind,
-            "heading_deg": "reconstructed: Table 5-10 (drawing frame)",
-            "pre_yaw_rate_deg_s": "assumed: no yaw before impact (Table 4-3)",
-        },
-    )
-    return [chev, mu_f, ford, crash]
+    kind = f"fitted: masslib.studies.fit, hypothesis '{fit_result.best.label}'"
+    src = {
+        "post_speed_mph": kind,
+        "post_direction_deg": kind,
+        "post_yaw_rate_deg_s": kind,
+    }
+    src.update(sources or {})
+    return explain_impact(res, sources=src)
+
+
+def __getattr__(name: str) -> Any:
+    """``explain_broadside`` moved to :mod:`masslib.cases.broadside_studies` (one release)."""
+    if name == "explain_broadside":
+        import importlib
+
+        warnings.warn(
+            "masslib.studies.audit.explain_broadside moved to "
+            "masslib.cases.broadside_studies.explain_broadside; the old name goes in the next "
+            "release",
+            DeprecationWarning,
+            stacklevel=2,
+        )
+        return getattr(importlib.import_module("masslib.cases.broadside_studies"), name)
+    raise AttributeError(f"module 'masslib.studies.audit' has no attribute {name!r}")
 
 
 __all__ = [
@@ -531,5 +541,5 @@ __all__ = [
     "explain_impact",
     "explain_skid_analysis",
     "explain_onset_estimate",
-    "explain_broadside",
+    "explain_fit_impact",
 ]

@@ -48,14 +48,18 @@ from __future__ import annotations
 
 import math
 import time
+import warnings
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
+from typing import Any
 
 import numpy as np
 from scipy.optimize import least_squares
 
-from masslib import validate
+from masslib import limits, validate
 from masslib.physics import impact
 from masslib.studies import batch
+from masslib.units import IN_PER_FT
 
 #: Post-crash runs in a fit are cut off after this long (a slide that has not
 #: stopped by then cannot match a measured rest position; it is still scored).
@@ -128,7 +132,7 @@ class SeparationState:
     velocity_direction_deg: float
     yaw_rate_deg_s: float
 
-    def as_tuple(self):
+    def as_tuple(self) -> tuple:
         return (self.speed_mph, self.velocity_direction_deg, self.yaw_rate_deg_s)
 
 
@@ -190,8 +194,8 @@ class HypothesisFit:
     max_sigma: float
     good: bool
     param_sd: np.ndarray
-    moment_arm_in: object
-    impact: object
+    moment_arm_in: Any
+    impact: Any
     iterations: list
     nfev: int
     njev: int
@@ -199,7 +203,7 @@ class HypothesisFit:
     notes: list = field(default_factory=list)
     runs: int = 0
 
-    def lines(self):
+    def lines(self) -> list:
         out = [
             f"hypothesis: {self.label}  ->  {'FITS' if self.good else 'does not fit'} "
             f"(largest residual {self.max_sigma:.2f} sigma)"
@@ -229,15 +233,15 @@ class FitResult:
     measured: tuple
 
     @property
-    def impact(self):
+    def impact(self) -> Any:
         """CRASH on the best fit's separation state (None for a single vehicle)."""
         return self.best.impact
 
     @property
-    def iterations(self):
+    def iterations(self) -> list:
         return self.best.iterations
 
-    def lines(self):
+    def lines(self) -> list:
         out = []
         for f in self.fits.values():
             out.extend(f.lines())
@@ -378,18 +382,35 @@ class _Problem:
         return J
 
 
-def moment_arms_through_point(imp, cg_ft, impact_point_ft):
-    """Moment arms (in) of the CRASH impulse line moved to pass through the impact point.
+def arms_through_point(
+    impulse_direction_deg: Any, cg_ft: Sequence, impact_point_ft: Sequence
+) -> Any:
+    """Moment arms (in) of impulse lines of direction ζ drawn through the impact point.
 
-    h_j = (P − c_j) × û_j, with û_2 the unit impulse on vehicle 2 and
-    û_1 = −û_2 (the sign convention of eq 4-13: h_j = I_zj ΔΩ_j / |F̂|).
+    h_j = (P − c_j) × û_j, with û_2 = (cos ζ, sin ζ) the unit impulse on
+    vehicle 2 and û_1 = −û_2 (the sign convention of eq 4-13: h_j = I_zj
+    ΔΩ_j / |F̂|).  ``impulse_direction_deg`` may be a number or an array of
+    N directions; the result is a pair or an (N, 2) array.
     """
-    z = math.radians(imp.impulse_direction_deg)
+    z = np.radians(np.asarray(impulse_direction_deg, dtype=float))
+    ux, uy = np.cos(z), np.sin(z)
     out = []
     for j, sgn in ((0, -1.0), (1, 1.0)):
-        rel = (impact_point_ft[0] - cg_ft[j][0], impact_point_ft[1] - cg_ft[j][1])
-        out.append(12.0 * _cross(rel, (sgn * math.cos(z), sgn * math.sin(z))))
-    return tuple(out)
+        rx = impact_point_ft[0] - cg_ft[j][0]
+        ry = impact_point_ft[1] - cg_ft[j][1]
+        out.append(IN_PER_FT * sgn * (rx * uy - ry * ux))
+    if np.ndim(z) == 0:
+        return (float(out[0]), float(out[1]))
+    return np.column_stack(out)
+
+
+def moment_arms_through_point(imp: Any, cg_ft: Sequence, impact_point_ft: Sequence) -> tuple:
+    """Moment arms (in) of the CRASH impulse line moved to pass through the impact point.
+
+    :func:`arms_through_point` for the impulse direction of one
+    :class:`~masslib.physics.impact.ImpactResult`.
+    """
+    return arms_through_point(float(imp.impulse_direction_deg), cg_ft, impact_point_ft)
 
 
 def _check_run(j, run):
@@ -406,20 +427,20 @@ def _check_run(j, run):
 
 
 def fit_separation(
-    runs,
-    measured,
-    start,
+    runs: Sequence[Mapping],
+    measured: Sequence[RestMeasurement],
+    start: Sequence[Any],
     *,
-    hypotheses=None,
-    crash_heading_deg=None,
-    impact_point_ft=None,
-    sigma_moment_arm_in=3.0,
-    bounds=None,
-    good_sigma=3.0,
-    max_slide_s=FIT_MAX_SLIDE_S,
-    max_nfev=200,
-    yaw_starts_deg_s=None,
-    screen_nfev=8,
+    hypotheses: Mapping | None = None,
+    crash_heading_deg: Any = None,
+    impact_point_ft: Sequence[float] | None = None,
+    sigma_moment_arm_in: float = 3.0,
+    bounds: Mapping | None = None,
+    good_sigma: float = 3.0,
+    max_slide_s: float = FIT_MAX_SLIDE_S,
+    max_nfev: int = 200,
+    yaw_starts_deg_s: Sequence[float] | None = None,
+    screen_nfev: int = 8,
 ) -> FitResult:
     """Fit separation speed, direction and yaw rate so rest positions match.
 
@@ -496,7 +517,7 @@ def fit_separation(
             "start: one finite (speed_mph, velocity_direction_deg, yaw_rate_deg_s) per vehicle"
         )
     good_sigma = validate.positive("good_sigma", good_sigma, "sigma")
-    max_slide_s = validate.in_range("max_slide_s", max_slide_s, "s", 1.0, 60.0)
+    max_slide_s = validate.in_range("max_slide_s", max_slide_s, "s", 1.0, limits.MAX_SLIDE_TIME_S)
     lo, hi = _bounds(bounds, st)
     if hypotheses is None:
         hypotheses = {"as given": [{}] * nv}
@@ -594,8 +615,9 @@ def _bounds(bounds, st):
                     f"be below the upper bound (conflicting constraints)"
                 )
             lo[:, q], hi[:, q] = b[:, 0], b[:, 1]
-    if np.any(lo[:, 0] < 0.0) or np.any(hi[:, 0] > 200.0):
-        raise validate.InputError("bounds['speed_mph'] must lie within [0, 200] mph")
+    sp = limits.SPEED_MPH
+    if np.any(lo[:, 0] < sp.lo) or np.any(hi[:, 0] > sp.hi):
+        raise validate.InputError(f"bounds['speed_mph'] must lie within {sp.text()}")
     if np.any(st < lo) or np.any(st > hi):
         raise validate.InputError(
             f"start {st.tolist()} lies outside the bounds "
@@ -741,45 +763,14 @@ def _poor_text(f):
     )
 
 
-# ---------------------------------------------------------------- broadside
-def broadside_runs(case):
-    """The two post-crash runs of the broadside case without the fitted inputs."""
-    runs = []
-    for i in (0, 1):
-        x, y = case.scene.separation_ft[i]
-        runs.append(
-            dict(
-                vehicle=case.vehicles[i],
-                heading_deg=case.scene.heading_deg[i],
-                x_ft=x,
-                y_ft=y,
-                steer_deg=case.steer_deg[i],
-                tractive_effort_pct=case.tractive_effort_pct[i],
-                mu=case.mu_asphalt,
-                c_mu=case.c_mu,
-                zones=case.zones(i),
-            )
-        )
-    return runs
-
-
-def broadside_measurements(case, sigma_ft=0.5, sigma_heading_deg=2.0):
-    """The reconstructed scene's rest positions as measurements (labelled reconstructed)."""
-    return [
-        RestMeasurement(
-            case.scene.rest_ft[i],
-            case.scene.rest_heading_deg[i],
-            sigma_ft,
-            sigma_heading_deg,
-            source="reconstructed",
-        )
-        for i in (0, 1)
-    ]
-
-
+# ------------------------------------------------------------- starting values
 def impact_point_yaw_rates(
-    runs, speeds_mph, directions_deg, impact_point_ft, crash_heading_deg=None
-):
+    runs: Sequence[Mapping],
+    speeds_mph: Sequence[float],
+    directions_deg: Sequence[float],
+    impact_point_ft: Sequence[float],
+    crash_heading_deg: Sequence[float] | None = None,
+) -> tuple:
     """Separation yaw rates for which the CRASH impulse passes through the impact point.
 
     Eq 4-13 turned round: with the impulse F̂ that CRASH finds for the given
@@ -805,72 +796,74 @@ def impact_point_yaw_rates(
     out = []
     for j, sgn in ((0, -1.0), (1, 1.0)):
         rel = (impact_point_ft[0] - runs[j]["x_ft"], impact_point_ft[1] - runs[j]["y_ft"])
-        h_in = 12.0 * _cross(rel, (sgn * math.cos(z), sgn * math.sin(z)))
+        h_in = IN_PER_FT * _cross(rel, (sgn * math.cos(z), sgn * math.sin(z)))
         out.append(math.degrees(h_in * imp.impulse_lbf_s / runs[j]["vehicle"].yaw_inertia))
     return tuple(out)
 
 
-def cold_start(case, speeds_mph=None, *, yaw="impact point"):
-    """The cold start of the broadside fit.
+def aimed_start(
+    runs: Sequence[Mapping],
+    measured: Sequence[RestMeasurement],
+    speeds_mph: Sequence[float],
+    *,
+    impact_point_ft: Sequence[float] | None = None,
+    yaw: str = "impact point",
+    crash_heading_deg: Sequence[float] | None = None,
+) -> list:
+    """A cold start for :func:`fit_separation` of two vehicles.
 
-    Speeds from the hand calculation (eq 5-1: 44.0 and 42.3 mph), each
-    velocity aimed from the separation position at the measured rest
-    position, and yaw rates either from the impact point
-    (:func:`impact_point_yaw_rates`, ``yaw="impact point"``) or zero
+    Each velocity is aimed from the vehicle's separation position
+    (``runs[j]["x_ft"]``, ``["y_ft"]``) straight at its measured rest
+    position, with the given speeds (e.g. from a hand calculation, eq 5-1).
+    The yaw rates are those that put the CRASH impulse through the impact
+    point (:func:`impact_point_yaw_rates`, ``yaw="impact point"``) or zero
     (``yaw="zero"``).
+
+    Returns
+    -------
+    list of SeparationState
     """
-    speeds = case.hand_calculation() if speeds_mph is None else speeds_mph
+    if len(runs) != 2 or len(measured) != 2 or len(speeds_mph) != 2:
+        raise validate.InputError("aimed_start: give runs, measured and speeds for 2 vehicles")
     dirs = []
-    for i in (0, 1):
-        (x0, y0), (x1, y1) = case.scene.separation_ft[i], case.scene.rest_ft[i]
-        dirs.append(math.degrees(math.atan2(y1 - y0, x1 - x0)))
-    if yaw == "impact point":
-        yaws = impact_point_yaw_rates(
-            broadside_runs(case), speeds, dirs, case.scene.impact_point_ft
+    for run, m in zip(runs, measured):
+        dirs.append(
+            math.degrees(math.atan2(m.rest_ft[1] - run["y_ft"], m.rest_ft[0] - run["x_ft"]))
         )
+    if yaw == "impact point":
+        if impact_point_ft is None:
+            raise validate.InputError("yaw = 'impact point' needs impact_point_ft (ft)")
+        yaws = impact_point_yaw_rates(runs, speeds_mph, dirs, impact_point_ft, crash_heading_deg)
     elif yaw == "zero":
         yaws = (0.0, 0.0)
     else:
         raise validate.InputError(f"yaw = {yaw!r}: give 'impact point' or 'zero'")
-    return [SeparationState(float(speeds[i]), dirs[i], float(yaws[i])) for i in (0, 1)]
+    return [SeparationState(float(speeds_mph[i]), dirs[i], float(yaws[i])) for i in (0, 1)]
 
 
-FORD_REAR_HYPOTHESES = {
-    "Ford rear wheels locked": [{}, {"tractive_effort_pct": (0.0, 0.0, -100.0, -100.0)}],
-    "Ford rear wheels free": [{}, {"tractive_effort_pct": (0.0, 0.0, 0.0, 0.0)}],
-}
+# ------------------------------------------------- names of masslib 0.2.0
+_MOVED = (
+    "fit_broadside",
+    "broadside_runs",
+    "broadside_measurements",
+    "cold_start",
+    "FORD_REAR_HYPOTHESES",
+)
 
 
-def fit_broadside(
-    case=None, *, start=None, hypotheses=None, use_impact_point=True, measured=None, **options
-) -> FitResult:
-    """Fit the chapter V broadside from a cold start at the hand-calculation speeds.
+def __getattr__(name: str) -> Any:
+    """The broadside's fit moved to :mod:`masslib.cases.broadside_studies`."""
+    if name in _MOVED:
+        import importlib
 
-    The measured rest positions are the reconstructed scene's
-    (``case.scene.rest_ft``, ``rest_heading_deg``; 0.5 ft and 2 deg
-    uncertainty by default); the hypotheses are the Ford's rear wheels
-    locked or free.  With ``use_impact_point`` the impulse line must pass
-    through the scene's impact point (3 in uncertainty on each moment arm).
-    The cold start (:func:`cold_start`) takes the yaw rates that put the
-    impulse through the impact point; started from zero yaw instead, the
-    fit still reaches the rest positions, but on a second branch (the Ford
-    spinning the other way) where the impulse line misses the impact point
-    by about 3 in and the Ford's impact speed comes out near 1 mph.
-    """
-    from masslib.cases import broadside
-
-    case = broadside() if case is None else case
-    kw = dict(
-        hypotheses=FORD_REAR_HYPOTHESES if hypotheses is None else hypotheses,
-        impact_point_ft=case.scene.impact_point_ft if use_impact_point else None,
-    )
-    kw.update(options)
-    return fit_separation(
-        broadside_runs(case),
-        broadside_measurements(case) if measured is None else measured,
-        cold_start(case) if start is None else start,
-        **kw,
-    )
+        warnings.warn(
+            f"masslib.studies.fit.{name} moved to masslib.cases.broadside_studies.{name}; "
+            f"the old name goes in the next release",
+            DeprecationWarning,
+            stacklevel=2,
+        )
+        return getattr(importlib.import_module("masslib.cases.broadside_studies"), name)
+    raise AttributeError(f"module 'masslib.studies.fit' has no attribute {name!r}")
 
 
 __all__ = [
@@ -880,11 +873,9 @@ __all__ = [
     "HypothesisFit",
     "FitResult",
     "fit_separation",
-    "fit_broadside",
-    "broadside_runs",
-    "broadside_measurements",
-    "cold_start",
+    "aimed_start",
     "impact_point_yaw_rates",
-    "FORD_REAR_HYPOTHESES",
+    "moment_arms_through_point",
+    "arms_through_point",
     "FIT_MAX_SLIDE_S",
 ]

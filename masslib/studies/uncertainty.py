@@ -1,69 +1,97 @@
-"""Monte Carlo ranges of the impact speeds (issue 7, part 3).
+"""Monte Carlo ranges of the impact speeds of a two-vehicle collision (issue 7, part 3).
 
 A court asks "how fast, give or take what?".  This module pushes stated
 input uncertainties through the reconstruction and reports 5–95 % ranges of
 the impact speeds, which inputs matter most, and how the ranges settle as
-the number of samples grows.
+the number of samples grows.  It knows no particular case: a
+:class:`StudyCase` describes the two vehicles' post-crash runs, the
+measured rest positions, the impact point and the named road surfaces (the
+broadside of chapter V is described in :mod:`masslib.cases.broadside_studies`).
+
+The varied inputs
+-----------------
+``mu_<surface>`` for every named surface (μ of eq 3-12), ``c_mu`` (one
+velocity coefficient for every surface), and per vehicle j = 1, 2:
+``weight_j_lbf``, ``heading_j_deg`` (the direction of travel at impact,
+used by CRASH, and the heading at separation, used by TRAJECT, moved
+together), ``cornering_stiffness_j`` (all four wheels scaled with it),
+``rest_x_j_ft``, ``rest_y_j_ft``, ``rest_heading_j_deg`` (the measured rest
+position and heading).
 
 The forward chain (no optimiser inside the loop)
 ------------------------------------------------
 For every sample k:
 
-1. Draw the inputs: friction per surface μ, the velocity coefficient C_μ
-   (eq 3-12), the vehicle weights, the pre-impact headings, the measured
-   rest positions and headings, the cornering stiffnesses.
-2. **Batch TRAJECT** (:mod:`masslib.studies.batch`, fast kernel) runs both
-   vehicles with the sample's vehicle and road data from the separation
-   state found in step 3, giving rest positions r_k.
-3. **Re-aim: a linearised re-fit.**  Rest positions are data, not inputs
-   of TRAJECT, so a changed rest position must become a changed separation
-   state.  The residuals are those of the automatic fit
-   (:func:`masslib.studies.fit.fit_broadside`): each vehicle's rest x, y and
-   heading minus the sample's measured ones over their uncertainties
-   (0.5 ft, 2 deg), and the impact-point condition (the CRASH impulse line
-   through the impact point, 3 in on each moment arm, eq 4-13).  With J the
-   8×6 Jacobian of these residuals with respect to the six separation
-   parameters, and K their derivatives with respect to the physical inputs
-   (both at the nominal state by central differences, computed once), the
-   first guess is s₁ = s_nominal − J⁺ (K δinputs + R δrest) (J⁺ the
-   pseudo-inverse, R the rest-position rows): the fit, linearised.  The
-   rest positions alone leave the Chevrolet's yaw rate and direction
-   nearly undetermined; the impact-point rows fix that.
-   Batch TRAJECT runs every sample from s₁.  Samples whose runs land within
-   ``accept_ft`` (0.25 ft) of their rest positions are done; the others get
-   Gauss–Newton steps (with the nominal J) from their exact residuals, each
-   followed by a run, until they land (at most three passes).  A few
-   per cent of the samples, far out in the tails where the slide's
-   response is strongly non-linear (chiefly the Ford with high asphalt and
-   low grass friction), still miss by more than ``max_miss_ft``; they are
-   left out of the ranges and *reported*: :meth:`StudyResult.lines` names
-   the inputs in which they differ most, so the reader can judge the bias.
-   ``miss_ft`` is the distance of the final run's rest position from the
-   sample's.
-4. **CRASH** (:func:`masslib.physics.impact.solve_impact`, eqs 4-11 … 4-13) with
-   the sample's masses, yaw inertias (scaled with the weight: the
-   uniform-box estimate is proportional to mass) and headings.
+1. Draw the inputs (:func:`draw`).
+2. **Re-aim.**  Rest positions are data, not inputs of TRAJECT, so a
+   changed rest position (or friction, weight, …) must become a changed
+   separation state.  The residuals are those of the automatic fit
+   (:func:`masslib.studies.fit.fit_separation`): each vehicle's rest x, y
+   and heading minus the sample's measured ones over their uncertainties,
+   and the impact-point condition (the CRASH impulse line through the
+   impact point, ``sigma_moment_arm_in`` on each moment arm, eq 4-13).
+   TRAJECT's rest position is replaced by a *quadratic* (or, where the
+   curvature does not predict well, linear) *surrogate* of each vehicle's
+   rest position in its separation state and its physical
+   inputs (built once by central differences of batch TRAJECT runs,
+   :func:`build_chain`); the impact-point rows use CRASH itself
+   (:func:`masslib.physics.impact.solve_impact_many`).  A damped
+   Gauss–Newton solve of these residuals, vectorised over the samples,
+   gives the first separation state s₁ of every sample.
+3. **Batch TRAJECT** (:mod:`masslib.studies.batch`) runs both vehicles of
+   every sample from s₁.  A vehicle whose run lands within ``accept_ft``
+   (0.25 ft) of where the re-aim predicted it (or of its sample's rest
+   position) is done.  For the others the surrogate is shifted to pass
+   through the run's true rest position and solved again (the done
+   vehicle of a sample is held at its verified state); only those
+   vehicles are run again, up to three passes.  Samples
+   far out in the tails, where the slide's response is not smooth (a
+   wheel crossing onto another surface near rest), can still miss by more
+   than ``max_miss_ft``; they are left out of the ranges and *reported*:
+   :meth:`StudyResult.lines` names the inputs in which they differ most, so
+   the reader can judge the bias.  ``miss_ft`` is the distance of each
+   vehicle's final run from the sample's rest position.
+4. **CRASH** (eqs 4-11 … 4-13, vectorised) with the sample's masses, yaw
+   inertias (scaled with the weight: the uniform-box estimate is
+   proportional to mass) and headings.
+
+Accuracy.  Where a sample's rest data and its impact-point condition
+cannot both be met, the re-aim's compromise depends on the slopes it uses
+(the surrogate's, not the exact local ones), so it can differ from a full
+fit of that sample (:func:`masslib.studies.fit.fit_separation`).  The
+ranges are the chain's, not those of thousands of full fits; compare a
+few samples with full fits to see how much that matters for a case
+(:mod:`masslib.cases.broadside_studies` gives the broadside's figures).
 
 Every random number comes from ``numpy.random.default_rng(seed)``, drawn
-in a fixed order, so a study is reproducible from its seed.
+in the fixed order of the input table, so a study is reproducible from its
+seed.
 
 Distributions: :class:`Uniform`, :class:`Normal`, :class:`Resample` (an
 array of measured values, e.g. μ from skid tests, drawn with replacement).
 Friction that could be negative, weights or stiffnesses that could be
 non-positive, a positive C_μ: each is a clear :class:`~masslib.validate.InputError`.
+Figures of a study are in :mod:`masslib.studies.plots`.
 """
 
 from __future__ import annotations
 
+import inspect
+import itertools
 import math
+import warnings
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
+from typing import Any, Union
 
 import numpy as np
 
-from masslib import validate
+from masslib import limits, validate
 from masslib.physics import impact, trajectory
+from masslib.physics.tire import FrictionCurve
 from masslib.studies import batch
-from masslib.units import RAD_PER_DEG, in_s_to_mph, mph_to_in_s, weight_to_mass
+from masslib.studies.fit import RestMeasurement, SeparationState, arms_through_point
+from masslib.units import RAD_PER_DEG, in_s_to_mph, mass_to_weight, mph_to_in_s, weight_to_mass
 
 
 @dataclass(frozen=True)
@@ -73,23 +101,23 @@ class Uniform:
     lo: float
     hi: float
 
-    def __post_init__(self):
+    def __post_init__(self) -> None:
         lo = validate.finite("Uniform.lo", self.lo)
         hi = validate.finite("Uniform.hi", self.hi)
         if hi < lo:
             raise validate.InputError(f"Uniform({lo:g}, {hi:g}): hi must not be below lo")
 
     @property
-    def nominal(self):
+    def nominal(self) -> float:
         return 0.5 * (self.lo + self.hi)
 
-    def sample(self, rng, n):
+    def sample(self, rng: np.random.Generator, n: int) -> np.ndarray:
         return rng.uniform(self.lo, self.hi, n)
 
-    def bounds(self):
+    def bounds(self) -> tuple[float, float]:
         return self.lo, self.hi
 
-    def percentile(self, q):
+    def percentile(self, q: float) -> float:
         return self.lo + q / 100.0 * (self.hi - self.lo)
 
 
@@ -100,22 +128,22 @@ class Normal:
     mean: float
     sd: float
 
-    def __post_init__(self):
+    def __post_init__(self) -> None:
         validate.finite("Normal.mean", self.mean)
         validate.in_range("Normal.sd", self.sd, "", 0.0, math.inf)
 
     @property
-    def nominal(self):
+    def nominal(self) -> float:
         return self.mean
 
-    def sample(self, rng, n):
+    def sample(self, rng: np.random.Generator, n: int) -> np.ndarray:
         return rng.normal(self.mean, self.sd, n)
 
-    def bounds(self):
+    def bounds(self) -> tuple[float, float]:
         """Mean ± 5 sd: the range practically reached (beyond it: 6 in 10 million)."""
         return self.mean - 5.0 * self.sd, self.mean + 5.0 * self.sd
 
-    def percentile(self, q):
+    def percentile(self, q: float) -> float:
         from scipy.stats import norm
 
         return float(norm.ppf(q / 100.0, self.mean, self.sd))
@@ -128,27 +156,31 @@ class Resample:
     values: tuple
     source: str = "skid tests"
 
-    def __post_init__(self):
+    def __post_init__(self) -> None:
         v = np.asarray(self.values, dtype=float).ravel()
         if v.size == 0 or not np.all(np.isfinite(v)):
             raise validate.InputError("Resample.values: give at least one finite measured value")
         object.__setattr__(self, "values", tuple(float(x) for x in v))
 
     @property
-    def nominal(self):
+    def nominal(self) -> float:
         return float(np.mean(self.values))
 
-    def sample(self, rng, n):
+    def sample(self, rng: np.random.Generator, n: int) -> np.ndarray:
         return rng.choice(np.asarray(self.values), n, replace=True)
 
-    def bounds(self):
+    def bounds(self) -> tuple[float, float]:
         return min(self.values), max(self.values)
 
-    def percentile(self, q):
+    def percentile(self, q: float) -> float:
         return float(np.percentile(self.values, q))
 
 
-def _as_distribution(name, d):
+Distribution = Union[Uniform, Normal, Resample]
+
+
+def as_distribution(name: str, d: Any) -> Distribution:
+    """A distribution from a distribution, a number (fixed) or a list of measured values."""
     if isinstance(d, (Uniform, Normal, Resample)):
         return d
     if isinstance(d, (int, float)):
@@ -161,75 +193,271 @@ def _as_distribution(name, d):
     )
 
 
-#: Inputs of the broadside study: name → (unit, lower limit, upper limit, what it is).
-INPUTS = {
-    "mu_asphalt": ("", 0.0, 2.0, "friction coefficient on asphalt (Table 5-7)"),
-    "mu_grass": ("", 0.0, 2.0, "friction coefficient on the grass median (Table 5-7)"),
-    "c_mu": ("s/in", -0.01, 0.0, "velocity coefficient C_mu of eq 3-12 (Table 5-7)"),
-    "weight_1_lbf": ("lbf", 0.0, 1e5, "Chevrolet weight"),
-    "weight_2_lbf": ("lbf", 0.0, 1e5, "Ford weight"),
-    "heading_1_deg": ("deg", -1e4, 1e4, "Chevrolet heading / direction of travel at impact"),
-    "heading_2_deg": ("deg", -1e4, 1e4, "Ford heading / direction of travel at impact"),
-    "rest_x_1_ft": ("ft", -1e4, 1e4, "Chevrolet rest position x"),
-    "rest_y_1_ft": ("ft", -1e4, 1e4, "Chevrolet rest position y"),
-    "rest_heading_1_deg": ("deg", -1e4, 1e4, "Chevrolet rest heading"),
-    "rest_x_2_ft": ("ft", -1e4, 1e4, "Ford rest position x"),
-    "rest_y_2_ft": ("ft", -1e4, 1e4, "Ford rest position y"),
-    "rest_heading_2_deg": ("deg", -1e4, 1e4, "Ford rest heading"),
-    "cornering_stiffness_1": ("lbf/deg", 0.0, 5000.0, "Chevrolet cornering stiffness, all wheels"),
-    "cornering_stiffness_2": ("lbf/deg", 0.0, 5000.0, "Ford cornering stiffness, all wheels"),
+# ------------------------------------------------------------------ the case
+#: Accepted cornering stiffness per wheel, lbf/deg (what :class:`Vehicle` accepts).
+CORNERING_STIFFNESS_LBF_PER_DEG = limits.Range(0.0, 5000.0, "lbf/deg", lo_open=True)
+#: Accepted vehicle weight, lbf: the mass limit of :mod:`masslib.limits` times g.
+WEIGHT_LBF = limits.Range(0.0, mass_to_weight(limits.MASS_LBF_S2_IN.hi), "lbf", lo_open=True)
+_HEADING_DEG = limits.Range(-1e4, 1e4, "deg")
+#: TRAJECT's own defaults of the friction inputs (for runs that leave them out).
+_RUN_DEFAULTS = {
+    k: inspect.signature(trajectory.prepare).parameters[k].default for k in ("mu", "c_mu")
 }
-_OPEN_LOW = {"weight_1_lbf", "weight_2_lbf", "cornering_stiffness_1", "cornering_stiffness_2"}
+_SCENE = limits.SCENE_POSITION_FT
 
 
-def broadside_inputs(case=None, **changes):
-    """Default (assumed) input distributions for the broadside study.
+@dataclass(frozen=True)
+class InputSpec:
+    """One varied input: unit, accepted range and what it is."""
 
-    The report states no uncertainties; these are typical investigator
-    allowances and are labelled *assumed*: μ asphalt uniform 0.70 … 0.80,
-    μ grass uniform 0.40 … 0.50, C_μ uniform −0.0003 … −0.0001 s/in,
-    weights normal ±2 %, headings normal ±1 deg, rest positions normal
-    ±0.5 ft, rest headings ±2 deg, cornering stiffness normal ±10 %.
-    Keyword arguments replace entries (``mu_asphalt=[0.72, 0.76, 0.79]``
-    resamples skid-test values).
+    unit: str
+    limit: limits.Range
+    what: str
+
+
+@dataclass(frozen=True)
+class StudyCase:
+    """What a Monte Carlo study of a two-vehicle collision needs to know.
+
+    Parameters
+    ----------
+    runs : pair of dict
+        Each vehicle's post-crash run as for
+        :func:`masslib.studies.fit.fit_separation`: keyword arguments of
+        :func:`masslib.physics.trajectory.simulate` without the separation
+        speed, direction and yaw rate (``vehicle``, ``heading_deg``,
+        ``x_ft``, ``y_ft``, ``mu``, ``c_mu``, ``zones``, …).  ``mu`` and the
+        zones' ``mu`` must be numbers (the study varies them).
+    separation : pair of SeparationState or of (speed mph, direction deg, yaw deg/s)
+        The nominal separation state (e.g. a fit's result).
+    measured : pair of RestMeasurement
+        Nominal rest positions and headings, with their standard
+        uncertainties (these also weight the re-aim).
+    impact_point_ft : (x, y)
+        The impact point on the drawing, ft.
+    surfaces : pair of sequences of str
+        For each vehicle the name of the surface of each friction zone:
+        first the run's own ``mu``, then one per entry of its ``zones``.
+        The study varies one ``mu_<name>`` per name.
+    crash_heading_deg : pair, optional
+        Pre-impact directions of travel for CRASH; default (empty) the runs'
+        ``heading_deg``.
+    labels : pair of str
+        Vehicle names for printed summaries.
+    sigma_moment_arm_in : float
+        Standard uncertainty of the impact-point condition, in.
     """
-    from masslib.cases import broadside
 
-    case = broadside() if case is None else case
-    sc = case.scene
-    d = {
-        "mu_asphalt": Uniform(0.70, 0.80),
-        "mu_grass": Uniform(0.40, 0.50),
-        "c_mu": Uniform(-0.0003, -0.0001),
-        "weight_1_lbf": Normal(case.chevrolet.weight_lbf, 0.02 * case.chevrolet.weight_lbf),
-        "weight_2_lbf": Normal(case.ford.weight_lbf, 0.02 * case.ford.weight_lbf),
-        "heading_1_deg": Normal(sc.heading_deg[0], 1.0),
-        "heading_2_deg": Normal(sc.heading_deg[1], 1.0),
-        "cornering_stiffness_1": Normal(
-            case.chevrolet.cornering_stiffness_lbf_per_deg[0],
-            0.1 * case.chevrolet.cornering_stiffness_lbf_per_deg[0],
-        ),
-        "cornering_stiffness_2": Normal(
-            case.ford.cornering_stiffness_lbf_per_deg[0],
-            0.1 * case.ford.cornering_stiffness_lbf_per_deg[0],
-        ),
-    }
-    for j in (0, 1):
-        d[f"rest_x_{j + 1}_ft"] = Normal(sc.rest_ft[j][0], 0.5)
-        d[f"rest_y_{j + 1}_ft"] = Normal(sc.rest_ft[j][1], 0.5)
-        d[f"rest_heading_{j + 1}_deg"] = Normal(sc.rest_heading_deg[j], 2.0)
+    runs: tuple
+    separation: tuple
+    measured: tuple
+    impact_point_ft: tuple
+    surfaces: tuple
+    crash_heading_deg: tuple = ()
+    labels: tuple = ("vehicle 1", "vehicle 2")
+    sigma_moment_arm_in: float = 3.0
+
+    def __post_init__(self) -> None:
+        set_ = lambda k, v: object.__setattr__(self, k, v)  # noqa: E731
+        if len(self.runs) != 2 or len(self.measured) != 2 or len(self.surfaces) != 2:
+            raise validate.InputError("a study needs runs, measured and surfaces for 2 vehicles")
+        set_("runs", tuple(dict(r) for r in self.runs))
+        for j, m in enumerate(self.measured):
+            if not isinstance(m, RestMeasurement):
+                raise validate.InputError(f"measured[{j}] must be a RestMeasurement")
+        sep = [
+            s.as_tuple() if isinstance(s, SeparationState) else tuple(s) for s in self.separation
+        ]
+        arr = np.asarray(sep, dtype=float)
+        if arr.shape != (2, 3) or not np.all(np.isfinite(arr)):
+            raise validate.InputError(
+                "separation: one finite (speed_mph, velocity_direction_deg, yaw_rate_deg_s) "
+                "per vehicle"
+            )
+        set_("separation", tuple(tuple(float(x) for x in row) for row in arr))
+        set_("surfaces", tuple(tuple(str(s) for s in names) for names in self.surfaces))
+        if not self.crash_heading_deg:
+            set_("crash_heading_deg", tuple(float(r["heading_deg"]) for r in self.runs))
+        set_(
+            "impact_point_ft",
+            (
+                validate.within("impact_point_ft[0]", self.impact_point_ft[0], _SCENE),
+                validate.within("impact_point_ft[1]", self.impact_point_ft[1], _SCENE),
+            ),
+        )
+        set_(
+            "sigma_moment_arm_in",
+            validate.positive("sigma_moment_arm_in", self.sigma_moment_arm_in, "in"),
+        )
+        self.surface_mu()  # checks the friction inputs
+
+    def surface_mu(self) -> dict:
+        """Nominal μ of each named surface (checked to be one value per name)."""
+        out: dict = {}
+        cms = set()
+        for j, run in enumerate(self.runs):
+            zones = list(run.get("zones") or [])
+            names = self.surfaces[j]
+            if len(names) != 1 + len(zones):
+                raise validate.InputError(
+                    f"surfaces[{j}]: name the run's own surface and each of its {len(zones)} "
+                    f"zone(s): {1 + len(zones)} names, got {len(names)}"
+                )
+            base = run.get("mu", _RUN_DEFAULTS["mu"])
+            mus = [base] + [base if z.mu is None else z.mu for z in zones]
+            cms |= {float(run.get("c_mu", _RUN_DEFAULTS["c_mu"]))} | {
+                float(z.c_mu) for z in zones if z.c_mu is not None
+            }
+            for name, mu in zip(names, mus):
+                if isinstance(mu, FrictionCurve) or np.ndim(mu) != 0:
+                    raise validate.InputError(
+                        f"surface {name!r} of vehicle {j + 1}: the study varies mu of the linear "
+                        f"law (eq 3-12); give one number for all wheels, not {mu!r}"
+                    )
+                mu = validate.within(f"mu of surface {name!r}", mu, limits.MU)
+                if out.setdefault(name, mu) != mu:
+                    raise validate.InputError(
+                        f"surface {name!r} has mu {out[name]:g} for one vehicle and {mu:g} for "
+                        f"another; give each surface one value (or two names)"
+                    )
+        if len(cms) != 1:
+            raise validate.InputError(
+                f"c_mu: the study varies one velocity coefficient for every surface, but the "
+                f"runs give {sorted(cms)} s/in"
+            )
+        out["c_mu"] = cms.pop()
+        return out
+
+    def input_table(self) -> dict:
+        """Name → :class:`InputSpec` of every varied input, in drawing order."""
+        t = {}
+        for name in self.surface_mu():
+            if name != "c_mu":
+                t[f"mu_{name}"] = InputSpec("", limits.MU, f"friction coefficient on {name}")
+        t["c_mu"] = InputSpec("s/in", limits.C_MU_S_PER_IN, "velocity coefficient C_mu of eq 3-12")
+        for j in (1, 2):
+            t[f"weight_{j}_lbf"] = InputSpec("lbf", WEIGHT_LBF, f"{self.labels[j - 1]} weight")
+        for j in (1, 2):
+            t[f"heading_{j}_deg"] = InputSpec(
+                "deg", _HEADING_DEG, f"{self.labels[j - 1]} heading / direction of travel at impact"
+            )
+        for j in (1, 2):
+            lab = self.labels[j - 1]
+            t[f"rest_x_{j}_ft"] = InputSpec("ft", _SCENE, f"{lab} rest position x")
+            t[f"rest_y_{j}_ft"] = InputSpec("ft", _SCENE, f"{lab} rest position y")
+            t[f"rest_heading_{j}_deg"] = InputSpec("deg", _HEADING_DEG, f"{lab} rest heading")
+        for j in (1, 2):
+            t[f"cornering_stiffness_{j}"] = InputSpec(
+                "lbf/deg",
+                CORNERING_STIFFNESS_LBF_PER_DEG,
+                f"{self.labels[j - 1]} cornering stiffness, all wheels",
+            )
+        return t
+
+    def nominal_inputs(self) -> dict:
+        """Name → nominal value of every varied input."""
+        mu = self.surface_mu()
+        nom = {f"mu_{k}": v for k, v in mu.items() if k != "c_mu"}
+        nom["c_mu"] = mu["c_mu"]
+        for j in (0, 1):
+            nom[f"weight_{j + 1}_lbf"] = self.runs[j]["vehicle"].weight_lbf
+        for j in (0, 1):
+            nom[f"heading_{j + 1}_deg"] = float(self.crash_heading_deg[j])
+        for j in (0, 1):
+            m = self.measured[j]
+            nom[f"rest_x_{j + 1}_ft"] = m.rest_ft[0]
+            nom[f"rest_y_{j + 1}_ft"] = m.rest_ft[1]
+            nom[f"rest_heading_{j + 1}_deg"] = m.rest_heading_deg
+        for j in (0, 1):
+            nom[f"cornering_stiffness_{j + 1}"] = self.runs[j][
+                "vehicle"
+            ].cornering_stiffness_lbf_per_deg[0]
+        return nom
+
+
+def default_inputs(
+    case: StudyCase,
+    *,
+    mu_halfwidth: float = 0.05,
+    c_mu_halfwidth_s_per_in: float = 1e-4,
+    weight_rel_sd: float = 0.02,
+    heading_sd_deg: float = 1.0,
+    cornering_rel_sd: float = 0.10,
+    **changes: Any,
+) -> dict:
+    """Assumed input distributions around a case's nominal values.
+
+    Typical investigator allowances, labelled *assumed*: μ of each surface
+    uniform ± ``mu_halfwidth``, C_μ uniform ± ``c_mu_halfwidth_s_per_in``
+    (kept inside its accepted range), weights normal ± ``weight_rel_sd``,
+    headings normal ± ``heading_sd_deg``, rest positions and headings
+    normal with the measurements' own standard uncertainties, cornering
+    stiffness normal ± ``cornering_rel_sd``.  Keyword arguments replace
+    entries (``mu_road=[0.72, 0.76, 0.79]`` resamples skid-test values of a
+    surface named "road").
+    """
+    nom = case.nominal_inputs()
+    table = case.input_table()
+    d: dict = {}
+    for name, spec in table.items():
+        if name.startswith("mu_"):
+            d[name] = Uniform(
+                max(nom[name] - mu_halfwidth, spec.limit.lo), nom[name] + mu_halfwidth
+            )
+    lim, c = limits.C_MU_S_PER_IN, nom["c_mu"]
+    d["c_mu"] = Uniform(
+        max(c - c_mu_halfwidth_s_per_in, lim.lo), min(c + c_mu_halfwidth_s_per_in, lim.hi)
+    )
+    for j, m in zip((1, 2), case.measured):
+        w = nom[f"weight_{j}_lbf"]
+        d[f"weight_{j}_lbf"] = Normal(w, weight_rel_sd * w)
+        d[f"heading_{j}_deg"] = Normal(nom[f"heading_{j}_deg"], heading_sd_deg)
+        d[f"rest_x_{j}_ft"] = Normal(nom[f"rest_x_{j}_ft"], m.sigma_ft)
+        d[f"rest_y_{j}_ft"] = Normal(nom[f"rest_y_{j}_ft"], m.sigma_ft)
+        d[f"rest_heading_{j}_deg"] = Normal(nom[f"rest_heading_{j}_deg"], m.sigma_heading_deg)
+        cs = nom[f"cornering_stiffness_{j}"]
+        d[f"cornering_stiffness_{j}"] = Normal(cs, cornering_rel_sd * cs)
+    d = {k: d[k] for k in table}
+    return with_changes(table, d, **changes)
+
+
+def with_changes(inputs: Any, distributions: Mapping, **changes: Any) -> dict:
+    """A copy of ``distributions`` with some entries replaced (names checked)."""
+    table = _table(inputs)
+    d = dict(distributions)
     for k, v in changes.items():
-        if k not in INPUTS:
-            raise validate.InputError(f"unknown input {k!r}; accepted: {', '.join(INPUTS)}")
-        d[k] = _as_distribution(k, v)
+        if k not in table:
+            raise validate.InputError(f"unknown input {k!r}; accepted: {', '.join(table)}")
+        d[k] = as_distribution(k, v)
     return d
 
 
-def _check_values(name, x):
-    unit, lo, hi, what = INPUTS[name]
-    bad = ~np.isfinite(x) | (x < lo) | (x > hi)
-    if name in _OPEN_LOW:
-        bad |= x <= lo
+def _table(inputs: Any) -> dict:
+    if isinstance(inputs, Chain):
+        return inputs.inputs
+    if isinstance(inputs, StudyCase):
+        return inputs.input_table()
+    if isinstance(inputs, Mapping):
+        return dict(inputs)
+    raise validate.InputError(
+        f"inputs: give a Chain, a StudyCase or an input table, got {type(inputs).__name__}"
+    )
+
+
+def _range_text(spec: InputSpec) -> str:
+    return spec.limit.text()
+
+
+def check_values(inputs: Any, name: str, x: np.ndarray) -> None:
+    """Raise :class:`~masslib.validate.InputError` if any value of input ``name`` is impossible."""
+    table = _table(inputs)
+    if name not in table:
+        raise validate.InputError(f"unknown input {name!r}; accepted: {', '.join(table)}")
+    spec = table[name]
+    lim = spec.limit
+    x = np.asarray(x, dtype=float)
+    bad = ~np.isfinite(x) | ((x <= lim.lo) if lim.lo_open else (x < lim.lo))
+    bad |= (x >= lim.hi) if lim.hi_open else (x > lim.hi)
     if bad.any():
         k = int(np.count_nonzero(bad))
         sign = (
@@ -238,421 +466,579 @@ def _check_values(name, x):
             else "values outside the accepted range"
         )
         raise validate.InputError(
-            f"{name} ({what}): {k} of {x.size} values give {sign}; accepted range "
-            f"{'(' if name in _OPEN_LOW else '['}{lo:g}, {hi:g}]{' ' + unit if unit else ''}. "
-            f"Narrow or truncate "
-            f"the distribution."
+            f"{name} ({spec.what}): {k} of {x.size} values give {sign}; accepted range "
+            f"{_range_text(spec)}. Narrow or truncate the distribution."
         )
 
 
-def _check_distribution(name, dist):
+def _check_distribution(table: dict, name: str, dist: Distribution) -> None:
     """Reject a distribution that can produce impossible values (before sampling)."""
-    unit, lo, hi, what = INPUTS[name]
+    spec = table[name]
+    lim = spec.limit
     a, b = dist.bounds()
-    low_bad = a <= lo if name in _OPEN_LOW else a < lo
-    if low_bad or b > hi:
+    low_bad = a <= lim.lo if lim.lo_open else a < lim.lo
+    high_bad = b >= lim.hi if lim.hi_open else b > lim.hi
+    if low_bad or high_bad:
         kind = (
             "negative friction"
             if name.startswith("mu_") and a < 0
             else "values outside the accepted range"
         )
         raise validate.InputError(
-            f"{name} ({what}): the distribution {dist!r} allows {kind}; accepted range "
-            f"{'(' if name in _OPEN_LOW else '['}{lo:g}, {hi:g}]{' ' + unit if unit else ''}. "
-            f"(A normal distribution "
-            f"counts as reaching mean ± 5 sd.)  Narrow it, or use Uniform or Resample."
+            f"{name} ({spec.what}): the distribution {dist!r} allows {kind}; accepted range "
+            f"{_range_text(spec)}. (A normal distribution counts as reaching mean ± 5 sd.)  "
+            f"Narrow it, or use Uniform or Resample."
         )
 
 
-#: Weights of the linearised re-fit (as in :func:`masslib.studies.fit.fit_broadside`).
-SIGMA_REST_FT = 0.5
-SIGMA_REST_HEADING_DEG = 2.0
-SIGMA_MOMENT_ARM_IN = 3.0
+def draw(inputs: Any, distributions: Mapping, n: int, seed: int) -> dict:
+    """Samples of every input (in the fixed order of the input table), checked.
+
+    Parameters
+    ----------
+    inputs : Chain, StudyCase or input table
+        Names, order and accepted ranges of the inputs.
+    distributions : dict
+        Name → distribution (or number, or list of measured values) for
+        every name of the table.
+    n : int
+        Number of samples.
+    seed : int
+        Seed of ``numpy.random.default_rng``.
+    """
+    table = _table(inputs)
+    missing = [k for k in table if k not in distributions]
+    if missing:
+        raise validate.InputError(f"distributions: missing {missing}")
+    n = int(validate.in_range("n", n, "samples", 1, 1e7))
+    rng = np.random.default_rng(seed)
+    out = {}
+    for name in table:
+        d = as_distribution(name, distributions[name])
+        _check_distribution(table, name, d)
+        x = np.asarray(d.sample(rng, n), dtype=float)
+        check_values(table, name, x)
+        out[name] = x
+    return out
+
+
+# ----------------------------------------------------------------- the chain
+#: Steps of the quadratic surrogate: about one standard deviation of the
+#: typical spread of each quantity, so that the surrogate's curvature is that
+#: of the range the samples cover (not of an infinitesimal neighbourhood).
+SEPARATION_STEPS = (1.0, 1.0, 3.0)  # mph, deg, deg/s
+#: Forward-difference steps (mph, deg, deg/s) of the impact-point rows (CRASH is cheap).
+ARM_DIFF_STEPS = (0.1, 0.1, 0.5)
+#: Runs at random points that decide between the quadratic and the linear surrogate.
+CHECK_RUNS = 40
+#: The curvature terms are kept only if they predict the check runs this well (RMS, ft).
+#: A quadratic fitted to a response with kinks (wheels crossing onto another
+#: surface near rest) can fold inside the sampled range, and a Gauss–Newton
+#: solve on it then lands on spurious states; the secant slope is more robust.
+QUADRATIC_TOLERANCE_FT = 0.25
+_REL_STEPS = {"weight": 0.02, "cornering_stiffness": 0.10}
+_ABS_STEPS = {"mu": 0.03, "c_mu": 5e-5, "heading": 1.0}
+
+
+@dataclass
+class Surrogate:
+    """Quadratic (or linear) model of one vehicle's rest position and heading.
+
+    ``rest(x) = f0 + g·x + ½ xᵀ H x`` in the scaled coordinates
+    x = (value − nominal) / step of (speed, direction, yaw rate, then the
+    physical inputs ``names``).  ``quadratic`` is False when the curvature
+    terms did not predict the check runs within :data:`QUADRATIC_TOLERANCE_FT`
+    or better than the linear terms (a slide whose rest position has kinks,
+    e.g. wheels crossing onto another surface, is better followed by the
+    secant slope); ``H`` is then zero.
+    """
+
+    names: tuple
+    nominal: np.ndarray
+    steps: np.ndarray
+    f0: np.ndarray  # (3,)
+    g: np.ndarray  # (3, d)
+    H: np.ndarray  # (3, d, d)
+    runs: int
+    quadratic: bool = True
+    check_error_ft: tuple = (math.nan, math.nan)  # RMS (linear, quadratic) on the check runs
+
+    def coords(self, sep: np.ndarray, values: Mapping) -> np.ndarray:
+        """Scaled coordinates (N, d) of separation states (N, 3) and input values."""
+        cols = [sep[:, q] for q in range(3)] + [
+            np.broadcast_to(np.asarray(values[k], dtype=float), sep.shape[:1]) for k in self.names
+        ]
+        return (np.column_stack(cols) - self.nominal) / self.steps
+
+    def value(self, x: np.ndarray) -> np.ndarray:
+        """Rest x, y (ft) and heading (deg), (N, 3), at scaled coordinates x (N, d)."""
+        out = self.f0 + x @ self.g.T
+        if self.quadratic:
+            for k in range(3):
+                out[:, k] += 0.5 * np.sum((x @ self.H[k]) * x, axis=1)
+        return out
+
+    def sep_jacobian(self, x: np.ndarray) -> np.ndarray:
+        """∂ rest / ∂ (speed, direction, yaw rate), (N, 3, 3) in ft or deg per mph, deg, deg/s."""
+        d = np.repeat(self.g[None, :, :3], x.shape[0], axis=0)
+        if self.quadratic:
+            for k in range(3):
+                d[:, k, :] += x @ self.H[k, :, :3]
+        return d / self.steps[:3]
 
 
 @dataclass
 class Chain:
-    """The broadside forward chain: nominal separation state, Jacobian, templates.
+    """A study case made ready for the forward chain (see :func:`build_chain`).
 
-    ``jacobian`` is the (8, 6) derivative of the normalised fit residuals
-    (rest x, y, heading of each vehicle over their uncertainties, then the
-    two impact-point moment-arm conditions) with respect to the six
-    separation parameters (speed, direction, yaw rate of each vehicle);
-    ``pinv`` its pseudo-inverse, which turns a residual into the
-    least-squares correction of the separation state.
+    ``jacobian`` is the (8, 6) derivative at the nominal state of the
+    normalised fit residuals (rest x, y, heading of each vehicle over their
+    uncertainties, then the two impact-point moment-arm conditions) with
+    respect to the six separation parameters (speed, direction, yaw rate of
+    each vehicle); ``pinv`` its pseudo-inverse, which turns a residual into
+    the least-squares correction of the separation state.
     """
 
-    case: object
+    case: StudyCase
+    inputs: dict
+    nominal_inputs: dict
     separation: np.ndarray  # (2, 3): speed mph, direction deg, yaw deg/s
+    templates: list
+    stacked: list
+    surrogates: list
+    nominal_rest: np.ndarray  # (2, 3)
     jacobian: np.ndarray  # (8, 6)
     pinv: np.ndarray  # (6, 8)
-    templates: list
-    nominal_rest: np.ndarray  # (2, 3)
-    nominal_inputs: dict = None
-    input_jacobian: np.ndarray = None  # (8, len(PHYSICAL)): residuals w.r.t. physical inputs
+    build_runs: int = 0
 
 
-def _runs(case):
-    from masslib.studies.fit import broadside_runs
-
-    return broadside_runs(case)
-
-
-_W = np.array([SIGMA_REST_FT, SIGMA_REST_FT, SIGMA_REST_HEADING_DEG])
-
-
-def _arm_residuals(case, sep, m, inertia, heading):
-    """Normalised impact-point residuals (h_CRASH − h_drawing)/σ for one parameter set."""
-    from masslib.studies.fit import moment_arms_through_point
-
-    try:
-        imp = impact.solve_impact(
-            mass=m,
-            yaw_inertia=inertia,
-            post_speed_mph=(sep[0, 0], sep[1, 0]),
-            post_direction_deg=(sep[0, 1], sep[1, 1]),
-            post_yaw_rate_deg_s=(sep[0, 2], sep[1, 2]),
-            heading_deg=heading,
-        )
-    except validate.InputError:
-        return np.full(2, np.nan), None
-    if not imp.impulse_lbf_s > 0.0:
-        return np.full(2, np.nan), imp
-    geo = moment_arms_through_point(imp, case.scene.separation_ft, case.scene.impact_point_ft)
-    return (np.array(imp.moment_arm_in) - np.array(geo)) / SIGMA_MOMENT_ARM_IN, imp
-
-
-def build_chain(case=None, separation=None, steps=(0.1, 0.1, 0.5)) -> Chain:
-    """Nominal state and the residual Jacobian by central differences (batch TRAJECT)."""
-    from masslib.cases import broadside
-
-    case = broadside() if case is None else case
-    if separation is None:
-        separation = np.array(
-            [
-                [
-                    case.post_speed_mph[j],
-                    case.scene.post_direction_deg[j],
-                    case.post_yaw_rate_deg_s[j],
-                ]
-                for j in (0, 1)
-            ]
-        )
-    separation = np.asarray(separation, dtype=float).reshape(2, 3)
-    runs = _runs(case)
-    variants = []
-    for j in (0, 1):
-        for sgn, q in [(0, 0)] + [(s, q) for q in range(3) for s in (1, -1)]:
-            p = separation[j].copy()
-            if sgn:
-                p[q] += sgn * steps[q]
-            variants.append(
-                dict(runs[j], speed_mph=p[0], velocity_direction_deg=p[1], yaw_rate_deg_s=p[2])
-            )
-    res = batch.simulate_batch(None, variants, kernel="fast")
-    out = np.column_stack([res.rest_position_ft, res.rest_heading_deg]).reshape(2, 7, 3)
-    m = (case.chevrolet.mass, case.ford.mass)
-    inertia = (case.chevrolet.yaw_inertia, case.ford.yaw_inertia)
-    J = np.zeros((8, 6))
-    for j in (0, 1):
-        for q in range(3):
-            J[3 * j : 3 * j + 3, 3 * j + q] = (
-                (out[j, 1 + 2 * q] - out[j, 2 + 2 * q]) / (2 * steps[q]) / _W
-            )
-            hi, lo = separation.copy(), separation.copy()
-            hi[j, q] += steps[q]
-            lo[j, q] -= steps[q]
-            J[6:, 3 * j + q] = (
-                _arm_residuals(case, hi, m, inertia, case.scene.heading_deg)[0]
-                - _arm_residuals(case, lo, m, inertia, case.scene.heading_deg)[0]
-            ) / (2 * steps[q])
-    templates = []
-    for j in (0, 1):
-        kw = dict(runs[j])
-        veh = kw.pop("vehicle")
-        templates.append(
-            trajectory.prepare(
-                veh,
-                speed_mph=separation[j, 0],
-                velocity_direction_deg=separation[j, 1],
-                yaw_rate_deg_s=separation[j, 2],
-                **kw,
-            )
-        )
-    chain = Chain(case, separation, J, np.linalg.pinv(J), templates, out[:, 0, :])
-    chain.nominal_inputs = _nominal_inputs(case)
-    chain.input_jacobian = _input_jacobian(chain)
-    return chain
-
-
-#: Inputs that act on the physics (the rest positions are data: they enter the residuals).
-PHYSICAL = (
-    "mu_asphalt",
-    "mu_grass",
-    "c_mu",
-    "weight_1_lbf",
-    "weight_2_lbf",
-    "heading_1_deg",
-    "heading_2_deg",
-    "cornering_stiffness_1",
-    "cornering_stiffness_2",
-)
-_REST = (
-    "rest_x_1_ft",
-    "rest_y_1_ft",
-    "rest_heading_1_deg",
-    "rest_x_2_ft",
-    "rest_y_2_ft",
-    "rest_heading_2_deg",
-)
-
-
-def _nominal_inputs(case):
-    nom = {
-        "mu_asphalt": case.mu_asphalt,
-        "mu_grass": case.mu_grass,
-        "c_mu": case.c_mu,
-        "weight_1_lbf": case.chevrolet.weight_lbf,
-        "weight_2_lbf": case.ford.weight_lbf,
-        "heading_1_deg": case.scene.heading_deg[0],
-        "heading_2_deg": case.scene.heading_deg[1],
-        "cornering_stiffness_1": case.chevrolet.cornering_stiffness_lbf_per_deg[0],
-        "cornering_stiffness_2": case.ford.cornering_stiffness_lbf_per_deg[0],
-    }
-    for j in (0, 1):
-        nom[f"rest_x_{j + 1}_ft"] = case.scene.rest_ft[j][0]
-        nom[f"rest_y_{j + 1}_ft"] = case.scene.rest_ft[j][1]
-        nom[f"rest_heading_{j + 1}_deg"] = case.scene.rest_heading_deg[j]
-    return nom
-
-
-_STEPS = {
-    "mu_asphalt": 0.005,
-    "mu_grass": 0.005,
-    "c_mu": 1e-5,
-    "weight_1_lbf": 20.0,
-    "weight_2_lbf": 20.0,
-    "heading_1_deg": 0.2,
-    "heading_2_deg": 0.2,
-    "cornering_stiffness_1": 2.0,
-    "cornering_stiffness_2": 2.0,
-}
-
-
-def _input_jacobian(chain):
-    """∂(residuals)/∂(physical inputs) at the nominal state, central differences."""
-    nom = chain.nominal_inputs
-    cols = {k: [] for k in nom}
-    for name in PHYSICAL:
-        for sgn in (1.0, -1.0):
-            for k in nom:
-                cols[k].append(nom[k] + (sgn * _STEPS[name] if k == name else 0.0))
-    s = {k: np.array(v, dtype=float) for k, v in cols.items()}
-    sep = np.repeat(chain.separation[None], len(s["c_mu"]), axis=0)
-    r = _residuals(chain, s, sep)[0]
-    return np.column_stack(
-        [(r[2 * i] - r[2 * i + 1]) / (2 * _STEPS[name]) for i, name in enumerate(PHYSICAL)]
+def _physical_names(case: StudyCase, j: int) -> tuple:
+    surf = tuple(dict.fromkeys(f"mu_{s}" for s in case.surfaces[j]))
+    return (
+        surf
+        + ("c_mu", f"weight_{j + 1}_lbf", f"heading_{j + 1}_deg")
+        + (f"cornering_stiffness_{j + 1}",)
     )
 
 
-def _batch_inputs(chain, j, s, n):
-    """Stacked inputs of vehicle j for n samples ``s`` (dict of arrays)."""
+def _step(name: str, nominal: float) -> float:
+    if name.startswith("mu_"):
+        return _ABS_STEPS["mu"]
+    if name == "c_mu":
+        return _ABS_STEPS["c_mu"]
+    if name.startswith("heading_"):
+        return _ABS_STEPS["heading"]
+    kind = "weight" if name.startswith("weight_") else "cornering_stiffness"
+    return _REL_STEPS[kind] * abs(nominal)
+
+
+def _linear_friction_knots(mu: np.ndarray, c_mu: np.ndarray) -> tuple:
+    """Knots (speed in/s, μ) of eq 3-12's law μ(1 + C_μ|V|) for arrays of μ and C_μ.
+
+    The table :meth:`masslib.physics.tire.FrictionCurve.linear` builds, as two
+    knots for every sample (tests/test_uncertainty.py compares them): μ at
+    0, falling linearly to the speed where it reaches zero, capped at the
+    top of :data:`masslib.limits.SPEED_MPH`.  A zero C_μ gives a flat table.
+    """
+    c = np.asarray(c_mu, dtype=float)
+    neg = c < 0.0
+    v_zero_mph = np.where(
+        neg,
+        np.minimum(in_s_to_mph(-1.0 / np.where(neg, c, -1.0)), limits.SPEED_MPH.hi),
+        limits.SPEED_MPH.hi,
+    )
+    v_zero = mph_to_in_s(v_zero_mph)
+    return v_zero, mu * (1.0 + c * v_zero)
+
+
+def _batch_inputs(chain: Chain, j: int, values: Mapping, sep: np.ndarray) -> batch.BatchInputs:
+    """Stacked inputs of vehicle j for the samples ``values`` started from ``sep`` (n, 3)."""
     t = chain.templates[j]
-    case = chain.case
-    veh = case.vehicles[j]
-    a = {
-        k: np.repeat(np.asarray(t[k])[None], n, axis=0)
-        for k in (
-            "s0",
-            "px",
-            "py",
-            "loads",
-            "c_rad",
-            "steer",
-            "te",
-            "kv",
-            "kmu",
-            "nk",
-            "zlines",
-            "zside",
-        )
-    }
-    ratio = weight_to_mass(s[f"weight_{j + 1}_lbf"]) / veh.mass
+    n = sep.shape[0]
+    nom = chain.nominal_inputs
+    veh = chain.case.runs[j]["vehicle"]
+    # the stacked template (batch.stack's own layout), repeated for every sample
+    a = {k: np.repeat(v, n, axis=0) for k, v in chain.stacked[j].arrays.items()}
+
+    def val(name):
+        return np.broadcast_to(np.asarray(values[name], dtype=float), (n,))
+
+    ratio = weight_to_mass(val(f"weight_{j + 1}_lbf")) / veh.mass
     a["mass"] = veh.mass * ratio
     a["inertia"] = veh.yaw_inertia * ratio
     a["loads"] = a["loads"] * ratio[:, None]
     cs0 = veh.cornering_stiffness_lbf_per_deg[0]
-    a["c_rad"] = a["c_rad"] * (s[f"cornering_stiffness_{j + 1}"] / cs0)[:, None]
-    # friction tables of eq 3-12 per zone: zone 0 asphalt, zone 1 (Ford) grass
-    c = s["c_mu"]
-    v_zero = np.where(
-        c < 0.0,
-        mph_to_in_s(np.minimum(in_s_to_mph(-1.0 / np.where(c < 0, c, -1.0)), 200.0)),
-        mph_to_in_s(200.0),
-    )
-    nz = a["steer"].shape[1]
+    a["c_rad"] = a["c_rad"] * (val(f"cornering_stiffness_{j + 1}") / cs0)[:, None]
+    surfaces = chain.case.surfaces[j]
+    nz = len(surfaces)
     kv = np.zeros((n, nz, 4, 2))
     kmu = np.zeros((n, nz, 4, 2))
-    for z in range(nz):
-        mu = s["mu_asphalt"] if z == 0 else s["mu_grass"]
+    for z, name in enumerate(surfaces):
+        v_zero, mu_top = _linear_friction_knots(val(f"mu_{name}"), val("c_mu"))
         kv[:, z, :, 1] = v_zero[:, None]
-        kmu[:, z, :, 0] = mu[:, None]
-        kmu[:, z, :, 1] = (mu * (1.0 + c * v_zero))[:, None]
+        kmu[:, z, :, 0] = val(f"mu_{name}")[:, None]
+        kmu[:, z, :, 1] = mu_top[:, None]
     a["kv"], a["kmu"] = kv, kmu
     a["nk"] = np.full((n, nz, 4), 2, dtype=np.int64)
-    a["s0"][:, 2] = s[f"heading_{j + 1}_deg"] * RAD_PER_DEG
-    a["nz"] = np.full(n, nz, dtype=np.int64)
-    for k in ("dt", "t_end"):
-        a[k] = np.full(n, float(t[k]))
-    a["to_rest"] = np.full(n, bool(t["to_rest"]))
-    a["max_steps"] = np.full(n, int(t["max_steps"]), dtype=np.int64)
-    return batch.BatchInputs(a)
-
-
-def _rest(res):
-    return np.column_stack([res.rest_position_ft, res.rest_heading_deg])
-
-
-def _mass_props(chain, s):
-    c = chain.case
-    m1 = weight_to_mass(s["weight_1_lbf"])
-    m2 = weight_to_mass(s["weight_2_lbf"])
-    return (m1, m2), (
-        c.chevrolet.yaw_inertia * m1 / c.chevrolet.mass,
-        c.ford.yaw_inertia * m2 / c.ford.mass,
+    dh = val(f"heading_{j + 1}_deg") - nom[f"heading_{j + 1}_deg"]
+    a["s0"][:, 2] = t["s0"][2] + dh * RAD_PER_DEG
+    return batch.BatchInputs(a).with_separation(
+        speed_mph=sep[:, 0], velocity_direction_deg=sep[:, 1], yaw_rate_deg_s=sep[:, 2]
     )
 
 
-def _residuals(chain, s, sep, inputs=None):
-    """Fit residuals (n, 8) of samples ``s`` started from separation states ``sep`` (n, 2, 3).
+def _run(chain: Chain, j: int, values: Mapping, sep: np.ndarray):
+    """Batch TRAJECT of vehicle j: (rest (n, 3), stopped (n,))."""
+    res = batch.run(_batch_inputs(chain, j, values, sep))
+    return np.column_stack([res.rest_position_ft, res.rest_heading_deg]), res.stopped
 
-    Returns (residuals, stopped (n, 2), rest (n, 2, 3), impact speeds (n, 2), inputs).
+
+def _design(d: int) -> np.ndarray:
+    """Central-difference design: centre, ±1 on each axis, the 4 corners of each pair."""
+    pts = [np.zeros(d)]
+    for a in range(d):
+        for sg in (1.0, -1.0):
+            e = np.zeros(d)
+            e[a] = sg
+            pts.append(e)
+    for a, b in itertools.combinations(range(d), 2):
+        for sa, sb in ((1.0, 1.0), (1.0, -1.0), (-1.0, 1.0), (-1.0, -1.0)):
+            e = np.zeros(d)
+            e[a], e[b] = sa, sb
+            pts.append(e)
+    return np.array(pts)
+
+
+def _surrogate(chain: Chain, j: int) -> Surrogate:
+    names = _physical_names(chain.case, j)
+    nom = chain.nominal_inputs
+    centre = np.concatenate([chain.separation[j], [nom[k] for k in names]])
+    steps = np.array(list(SEPARATION_STEPS) + [_step(k, nom[k]) for k in names])
+    # keep every design point inside the accepted ranges (e.g. C_mu = 0 is the top of its
+    # range): expand about a point one step inside instead of the nominal value
+    for q, k in enumerate(names):
+        lim = chain.inputs[k].limit
+        if lim.hi - lim.lo > 2.0 * steps[3 + q]:
+            centre[3 + q] = min(max(centre[3 + q], lim.lo + steps[3 + q]), lim.hi - steps[3 + q])
+    d = centre.size
+    X = _design(d)
+    pts = centre + X * steps
+    values = dict(nom)
+    values.update({k: pts[:, 3 + q] for q, k in enumerate(names)})
+    rest, stopped = _run(chain, j, values, pts[:, :3])
+    if not stopped.all():
+        raise validate.InputError(
+            f"{chain.case.labels[j]}: some runs near the nominal separation state do not come "
+            f"to rest; the study needs a case whose slides stop"
+        )
+    f0 = rest[0]
+    g = np.empty((3, d))
+    H = np.zeros((3, d, d))
+    for a in range(d):
+        fp, fm = rest[1 + 2 * a], rest[2 + 2 * a]
+        g[:, a] = 0.5 * (fp - fm)
+        H[:, a, a] = fp - 2.0 * f0 + fm
+    k = 1 + 2 * d
+    for a, b in itertools.combinations(range(d), 2):
+        fpp, fpm, fmp, fmm = rest[k : k + 4]
+        k += 4
+        H[:, a, b] = H[:, b, a] = 0.25 * (fpp - fpm - fmp + fmm)
+    sur = Surrogate(names, centre, steps, f0, g, H, len(X) + CHECK_RUNS)
+    # check runs at seeded random points of the unit box: keep the curvature only if it helps
+    Xc = np.random.default_rng(1983).uniform(-1.0, 1.0, (CHECK_RUNS, d))
+    pts = centre + Xc * steps
+    values.update({k: pts[:, 3 + q] for q, k in enumerate(names)})
+    rest_c, _ = _run(chain, j, values, pts[:, :3])
+    lin = f0 + Xc @ g.T
+    quad = sur.value(Xc)
+    err = [
+        float(np.sqrt(np.mean(np.sum((p[:, :2] - rest_c[:, :2]) ** 2, axis=1))))
+        for p in (lin, quad)
+    ]
+    sur.check_error_ft = (err[0], err[1])
+    if not err[1] <= min(err[0], QUADRATIC_TOLERANCE_FT):
+        sur.H = np.zeros_like(H)
+        sur.quadratic = False
+    return sur
+
+
+def build_chain(case: StudyCase) -> Chain:
+    """Templates, surrogates and the nominal Jacobian of a study case.
+
+    The quadratic surrogate of each vehicle's rest position (see the module
+    docstring) costs 1 + 2d + 2d(d − 1) batch TRAJECT runs for d = 3 +
+    (number of the vehicle's physical inputs), about 300 runs for the
+    broadside.
     """
-    n = sep.shape[0]
-    (m1, m2), (i1, i2) = _mass_props(chain, s)
-    h1, h2 = s["heading_1_deg"], s["heading_2_deg"]
-    resid = np.empty((n, 8))
-    stopped = np.empty((n, 2), dtype=bool)
-    rest = np.empty((n, 2, 3))
-    if inputs is None:
-        inputs = [_batch_inputs(chain, j, s, n) for j in (0, 1)]
+    if not isinstance(case, StudyCase):
+        raise validate.InputError(
+            f"build_chain needs a StudyCase, got {type(case).__name__}; the broadside's chain is "
+            f"masslib.cases.broadside_studies.broadside_chain()"
+        )
+    sep = np.array(case.separation, dtype=float)
+    templates = []
     for j in (0, 1):
-        inp = inputs[j].with_separation(
-            speed_mph=sep[:, j, 0], velocity_direction_deg=sep[:, j, 1], yaw_rate_deg_s=sep[:, j, 2]
+        kw = dict(case.runs[j])
+        veh = kw.pop("vehicle")
+        templates.append(
+            trajectory.prepare(
+                veh,
+                speed_mph=sep[j, 0],
+                velocity_direction_deg=sep[j, 1],
+                yaw_rate_deg_s=sep[j, 2],
+                **kw,
+            )
         )
-        r = batch.run(inp, kernel="fast")
-        mj = np.column_stack(
-            [s[f"rest_x_{j + 1}_ft"], s[f"rest_y_{j + 1}_ft"], s[f"rest_heading_{j + 1}_deg"]]
-        )
-        rest[:, j] = _rest(r)
-        d = rest[:, j] - mj
-        d[:, 2] = (d[:, 2] + 180.0) % 360.0 - 180.0
-        resid[:, 3 * j : 3 * j + 3] = d / _W
-        stopped[:, j] = r.stopped
-    v = np.full((n, 2), np.nan)
-    for k in range(n):
-        resid[k, 6:], imp = _arm_residuals(
-            chain.case, sep[k], (m1[k], m2[k]), (i1[k], i2[k]), (h1[k], h2[k])
-        )
-        if imp is not None:
-            v[k] = imp.impact_speed_mph
-    return resid, stopped, rest, v, inputs
+    nom = case.nominal_inputs()
+    chain = Chain(
+        case=case,
+        inputs=case.input_table(),
+        nominal_inputs=nom,
+        separation=sep,
+        templates=templates,
+        stacked=[batch.stack([t]) for t in templates],
+        surrogates=[],
+        nominal_rest=np.zeros((2, 3)),
+        jacobian=np.zeros((8, 6)),
+        pinv=np.zeros((6, 8)),
+    )
+    chain.surrogates = [_surrogate(chain, j) for j in (0, 1)]
+    chain.nominal_rest = np.array([s.f0 for s in chain.surrogates])
+    chain.build_runs = sum(s.runs for s in chain.surrogates)
+    s = {k: np.array([v], dtype=float) for k, v in nom.items()}
+    model = _Model(chain, s, np.zeros((1, 2, 3)))
+    _, J = model.residuals(sep[None], jacobian=True)
+    chain.jacobian = J[0]
+    chain.pinv = np.linalg.pinv(J[0])
+    return chain
 
 
-def _clip(sep):
-    sep[:, :, 0] = np.clip(sep[:, :, 0], 0.0, 200.0)
-    sep[:, :, 2] = np.clip(sep[:, :, 2], -1080.0, 1080.0)
+# ------------------------------------------------------------ the re-aiming
+class _Model:
+    """Residuals of samples ``s`` (dict of (n,) arrays) with surrogate rest positions.
+
+    ``offset`` (n, 2, 3) shifts each vehicle's surrogate to pass through its
+    latest verified run (zero before the first run).
+    """
+
+    def __init__(self, chain: Chain, s: Mapping, offset: np.ndarray):
+        case = chain.case
+        self.chain, self.s, self.offset = chain, s, offset
+        n = offset.shape[0]
+        self.meas = np.stack(
+            [
+                np.column_stack(
+                    [s[f"rest_x_{j}_ft"], s[f"rest_y_{j}_ft"], s[f"rest_heading_{j}_deg"]]
+                )
+                for j in (1, 2)
+            ],
+            axis=1,
+        )
+        self.sigma = np.array(
+            [[m.sigma_ft, m.sigma_ft, m.sigma_heading_deg] for m in case.measured]
+        )
+        veh = [r["vehicle"] for r in case.runs]
+        mass = np.column_stack([weight_to_mass(s[f"weight_{j}_lbf"]) for j in (1, 2)])
+        self.crash = dict(
+            mass=mass,
+            yaw_inertia=np.column_stack(
+                [veh[j].yaw_inertia * mass[:, j] / veh[j].mass for j in (0, 1)]
+            ),
+            heading_deg=np.column_stack([s[f"heading_{j}_deg"] for j in (1, 2)]),
+        )
+        self.n = n
+        self.cg = [(float(r["x_ft"]), float(r["y_ft"])) for r in case.runs]
+
+    def subset(self, idx: np.ndarray) -> _Model:
+        """The same model for the samples ``idx`` only."""
+        sub = object.__new__(_Model)
+        sub.chain, sub.cg = self.chain, self.cg
+        sub.s = {k: v[idx] for k, v in self.s.items()}
+        sub.offset, sub.meas, sub.sigma = self.offset[idx], self.meas[idx], self.sigma
+        sub.crash = {k: v[idx] for k, v in self.crash.items()}
+        sub.n = len(idx)
+        return sub
+
+    def rest(self, sep: np.ndarray, jacobian: bool = False):
+        out = np.empty((self.n, 2, 3))
+        jac = np.empty((self.n, 2, 3, 3))
+        for j, sur in enumerate(self.chain.surrogates):
+            x = sur.coords(sep[:, j], self.s)
+            out[:, j] = sur.value(x)
+            if jacobian:
+                jac[:, j] = sur.sep_jacobian(x)
+        return out + self.offset, jac
+
+    def arms(self, sep: np.ndarray):
+        """Normalised impact-point residuals (n, 2) and the CRASH arrays."""
+        imp = impact.solve_impact_many(
+            post_speed_mph=sep[:, :, 0],
+            post_direction_deg=sep[:, :, 1],
+            post_yaw_rate_deg_s=sep[:, :, 2],
+            invalid="nan",
+            **self.crash,
+        )
+        geo = arms_through_point(
+            imp.impulse_direction_deg, self.cg, self.chain.case.impact_point_ft
+        )
+        r = (imp.moment_arm_in - geo) / self.chain.case.sigma_moment_arm_in
+        r[~(imp.impulse_lbf_s > 0.0)] = np.nan
+        return r, imp
+
+    def residuals(self, sep: np.ndarray, jacobian: bool = False):
+        rest, jr = self.rest(sep, jacobian)
+        d = rest - self.meas
+        d[:, :, 2] = (d[:, :, 2] + 180.0) % 360.0 - 180.0
+        r = np.empty((self.n, 8))
+        r[:, :6] = (d / self.sigma).reshape(self.n, 6)
+        r[:, 6:] = self.arms(sep)[0]
+        if not jacobian:
+            return r, None
+        J = np.zeros((self.n, 8, 6))
+        for j in (0, 1):
+            J[:, 3 * j : 3 * j + 3, 3 * j : 3 * j + 3] = jr[:, j] / self.sigma[j][None, :, None]
+        for q in range(6):
+            h = ARM_DIFF_STEPS[q % 3]
+            sp = sep.copy()
+            sp[:, q // 3, q % 3] += h
+            J[:, 6:, q] = (self.arms(sp)[0] - r[:, 6:]) / h
+        return r, J
+
+
+def _clip(sep: np.ndarray) -> np.ndarray:
+    sp, yr = limits.SPEED_MPH, limits.YAW_RATE_DEG_S
+    sep[..., 0] = np.clip(sep[..., 0], sp.lo, sp.hi)
+    sep[..., 2] = np.clip(sep[..., 2], yr.lo, yr.hi)
     return sep
 
 
-def _take(s, inputs, idx):
-    """Samples ``idx`` of a sample dict and of the per-vehicle batch inputs."""
-    sub = {k: v[idx] for k, v in s.items()}
-    subin = [batch.BatchInputs({k: v[idx] for k, v in inp.arrays.items()}) for inp in inputs]
-    return sub, subin
+def _solve(
+    model: _Model, sep0: np.ndarray, free: np.ndarray, iterations: int = 12, tol: float = 1e-5
+) -> np.ndarray:
+    """Damped Gauss–Newton (Levenberg–Marquardt) of the model residuals, every sample at once.
+
+    ``free`` (n, 2) says which vehicles' separation states may move.  A
+    sample stops iterating when its step is below ``tol`` (mph, deg, deg/s).
+    """
+    sep = _clip(sep0.copy())
+    n = sep.shape[0]
+    cols = np.repeat(free, 3, axis=1).astype(float)  # (n, 6)
+    lam = np.full(n, 1e-3)
+    r, J = model.residuals(sep, jacobian=True)
+    cost = np.nansum(r**2, axis=1)
+    active = np.arange(n)
+    eye = np.eye(6)
+    for _ in range(iterations):
+        a = active
+        r0 = np.nan_to_num(r[a])
+        Jf = np.nan_to_num(J[a]) * cols[a, None, :]
+        A = np.einsum("nki,nkj->nij", Jf, Jf)
+        diag = np.einsum("nii->ni", A)
+        A += (lam[a, None] * diag + 1e-9 + (1.0 - cols[a]))[:, :, None] * eye
+        b = np.einsum("nki,nk->ni", Jf, r0)
+        step = -np.linalg.solve(A, b[:, :, None])[:, :, 0] * cols[a]
+        trial = _clip(sep[a] + step.reshape(-1, 2, 3))
+        rt, Jt = model.subset(a).residuals(trial, jacobian=True)
+        ct = np.nansum(rt**2, axis=1)
+        better = ct <= cost[a]
+        ab = a[better]
+        sep[ab], r[ab], J[ab], cost[ab] = trial[better], rt[better], Jt[better], ct[better]
+        lam[a] = np.where(better, np.maximum(lam[a] / 3.0, 1e-7), lam[a] * 10.0)
+        moving = np.abs(step).max(axis=1) >= tol
+        active = a[moving]
+        if active.size == 0:
+            break
+    return sep
 
 
-def forward(chain, s, *, check=True, accept_ft=0.25, max_passes=3):
-    """The chain for sample arrays ``s`` (dict name → (n,) array).
+def forward(
+    chain: Chain,
+    s: Mapping,
+    *,
+    check: bool = True,
+    accept_ft: float = 0.25,
+    max_passes: int = 3,
+) -> dict:
+    """The forward chain for sample arrays ``s`` (dict name → (n,) array).
 
-    1. linear prediction s₁ of the separation state from the input
-       deviations (``chain.input_jacobian`` and the rest-position rows);
-    2. one batch TRAJECT pass of both cars from s₁; its CRASH gives the
-       impact speeds of every sample whose runs land within ``accept_ft``
-       of the sample's rest positions;
-    3. the other samples get a Gauss–Newton correction from their exact
-       residuals, s₂ = s₁ − J⁺ r(s₁), and a further pass at s₂; this is
-       repeated for the samples still off, up to ``max_passes`` passes in
-       all.  The last pass of each sample gives ``miss_ft`` and, through
-       CRASH, its impact speeds.  Without ``check`` every sample gets one
-       correction and CRASH runs on s₂ unverified (``miss_ft`` NaN).
+    1. separation state s₁ of every sample from the surrogate re-aim;
+    2. one batch TRAJECT pass of both vehicles from s₁; a vehicle whose run
+       lands within ``accept_ft`` of where the re-aim predicted it, or of
+       the sample's rest position, is done;
+    3. the surrogate of every other vehicle is shifted through its run's
+       rest position, the re-aim solved again with the done vehicles held,
+       and only those vehicles are run again; repeated up to
+       ``max_passes`` passes in all.  The last run of each vehicle gives
+       ``miss_ft``.  Without ``check`` every sample gets one correction
+       after the first pass and CRASH runs on it unverified (``miss_ft``
+       NaN).
+    4. CRASH on the final separation states.
 
     Returns
     -------
     dict with ``impact_speed_mph`` (n, 2), ``separation`` (n, 2, 3),
     ``miss_ft`` (n, 2), ``stopped`` (n, 2), ``crash_ok`` (n,),
-    ``passes`` (n,) number of TRAJECT passes each sample needed
+    ``passes`` (n,) number of TRAJECT passes each sample needed,
+    ``traject_runs`` (int) vehicle runs in all
     """
     n = len(next(iter(s.values())))
-    nom = chain.nominal_inputs
-    dphys = np.column_stack([s[k] - nom[k] for k in PHYSICAL])
-    drest = np.column_stack([s[k] - nom[k] for k in _REST])
-    r_lin = dphys @ chain.input_jacobian.T
-    r_lin[:, :6] -= drest / np.tile(_W, 2)
-    sep = _clip(chain.separation[None] - (chain.pinv @ r_lin.T).T.reshape(n, 2, 3))
-    r1, stopped, rest1, v, inputs = _residuals(chain, s, sep)
-    miss = np.column_stack(
-        [
-            np.hypot(
-                rest1[:, j, 0] - s[f"rest_x_{j + 1}_ft"], rest1[:, j, 1] - s[f"rest_y_{j + 1}_ft"]
-            )
-            for j in (0, 1)
-        ]
-    )
+    s = {k: np.broadcast_to(np.asarray(v, dtype=float), (n,)) for k, v in s.items()}
+    offset = np.zeros((n, 2, 3))
+    model = _Model(chain, s, offset)
+    sep = _solve(model, np.repeat(chain.separation[None], n, axis=0), np.ones((n, 2), bool))
+    rest = np.empty((n, 2, 3))
+    stopped = np.zeros((n, 2), dtype=bool)
+    runs = 0
+    predicted = model.rest(sep)[0]
+    for j in (0, 1):
+        rest[:, j], stopped[:, j] = _run(chain, j, s, sep[:, j])
+        runs += n
+    offset[:] = rest - predicted
     passes = np.ones(n, dtype=np.int64)
+    # how far each run landed from where the re-aim predicted it (ft)
+    surprise = np.hypot(offset[:, :, 0], offset[:, :, 1])
+    meas = model.meas
     if not check:
-        sep = _clip(sep - (chain.pinv @ np.nan_to_num(r1).T).T.reshape(n, 2, 3))
-        (m1, m2), (i1, i2) = _mass_props(chain, s)
-        miss[:] = np.nan
-        for k in range(n):
-            imp = _arm_residuals(
-                chain.case,
-                sep[k],
-                (m1[k], m2[k]),
-                (i1[k], i2[k]),
-                (s["heading_1_deg"][k], s["heading_2_deg"][k]),
-            )[1]
-            v[k] = imp.impact_speed_mph if imp is not None else (np.nan, np.nan)
+        sep = _solve(model, sep, np.ones((n, 2), bool))
     else:
-        r = r1
-        idx = np.flatnonzero(~(stopped.all(axis=1) & (miss.max(axis=1) <= accept_ft)))
-        r = r[idx]
-        while idx.size and passes[idx[0]] < max_passes:
-            sub, subin = _take(s, inputs, idx)
-            step = (chain.pinv @ np.nan_to_num(r).T).T
-            sep[idx] = _clip(sep[idx] - step.reshape(-1, 2, 3))
-            r, st2, rest2, v2, _ = _residuals(chain, sub, sep[idx], subin)
-            stopped[idx] = st2
-            v[idx] = v2
+        while True:
+            miss = np.hypot(rest[:, :, 0] - meas[:, :, 0], rest[:, :, 1] - meas[:, :, 1])
+            done = stopped & ((surprise <= accept_ft) | (miss <= accept_ft))
+            idx = np.flatnonzero(~done.all(axis=1) & (passes < max_passes))
+            if idx.size == 0:
+                break
+            sub = {k: v[idx] for k, v in s.items()}
+            sub_model = _Model(chain, sub, offset[idx])
+            free = ~done[idx]
+            sep[idx] = _solve(sub_model, sep[idx], free)
+            pred = sub_model.rest(sep[idx])[0]
             for j in (0, 1):
-                miss[idx, j] = np.hypot(
-                    rest2[:, j, 0] - sub[f"rest_x_{j + 1}_ft"],
-                    rest2[:, j, 1] - sub[f"rest_y_{j + 1}_ft"],
-                )
+                rows = idx[free[:, j]]
+                if rows.size == 0:
+                    continue
+                subj = {k: v[rows] for k, v in s.items()}
+                rest[rows, j], stopped[rows, j] = _run(chain, j, subj, sep[rows, j])
+                runs += rows.size
+                d = rest[rows, j] - pred[free[:, j], j]
+                offset[rows, j] += d
+                surprise[rows, j] = np.hypot(d[:, 0], d[:, 1])
             passes[idx] += 1
-            keep = ~(st2.all(axis=1) & (miss[idx].max(axis=1) <= accept_ft))
-            idx, r = idx[keep], r[keep]
-    ok = ~np.isnan(v).any(axis=1)
+    miss = np.hypot(rest[:, :, 0] - meas[:, :, 0], rest[:, :, 1] - meas[:, :, 1])
+    if not check:
+        miss[:] = np.nan
+    _, imp = model.arms(sep)
     return dict(
-        impact_speed_mph=v,
+        impact_speed_mph=imp.impact_speed_mph,
         separation=sep,
         miss_ft=miss,
         stopped=stopped,
-        crash_ok=ok,
+        crash_ok=imp.ok & np.isfinite(imp.impact_speed_mph).all(axis=1),
         passes=passes,
+        traject_runs=runs,
     )
 
 
+# ---------------------------------------------------------------- the study
 @dataclass
 class StudyResult:
     """A Monte Carlo study: samples, outputs and summaries.
@@ -664,11 +1050,14 @@ class StudyResult:
     impact_speed_mph : (n, 2) array
         CRASH impact speeds per sample (NaN where the chain failed).
     valid : (n,) bool array
-        Runs stopped, CRASH solved, and (with the check) the re-aimed run
-        lands within ``max_miss_ft`` of the sample's rest position.
+        Runs stopped, CRASH solved, and (with the check) the re-aimed runs
+        land within ``max_miss_ft`` of the sample's rest positions.
     ranges : dict
         Per vehicle: (5 %, 50 %, 95 %) impact speeds over valid samples, mph.
     seed : int
+    traject_runs : int
+        Vehicle runs of batch TRAJECT the samples needed (the chain's own
+        build runs not counted).
     """
 
     samples: dict
@@ -678,36 +1067,43 @@ class StudyResult:
     miss_ft: np.ndarray
     valid: np.ndarray
     seed: int
-    chain: Chain = field(repr=False, default=None)
-    tornado: dict = None
-    passes: np.ndarray = None
+    chain: Chain | None = field(repr=False, default=None)
+    tornado: dict | None = None
+    passes: np.ndarray | None = None
+    traject_runs: int = 0
+    max_miss_ft: float = 1.0
 
     @property
-    def n(self):
+    def n(self) -> int:
         return int(self.valid.size)
 
-    def range_mph(self, vehicle, lo=5.0, hi=95.0, n=None):
-        """(lo %, median, hi %) of a vehicle's impact speed over the first ``n`` valid samples."""
+    @property
+    def labels(self) -> tuple:
+        return self.chain.case.labels if self.chain is not None else ("vehicle 1", "vehicle 2")
+
+    def range_mph(
+        self, vehicle: int, lo: float = 5.0, hi: float = 95.0, n: int | None = None
+    ) -> tuple:
+        """(lo %, median, hi %) of a vehicle's impact speed over the valid ones of the first n."""
         v = self.impact_speed_mph[: (self.n if n is None else n), vehicle]
         v = v[self.valid[: v.size]]
         return tuple(float(x) for x in np.percentile(v, [lo, 50.0, hi]))
 
     @property
-    def ranges(self):
+    def ranges(self) -> dict:
         return {j: self.range_mph(j) for j in (0, 1)}
 
-    def convergence(self, counts=None):
+    def convergence(self, counts: Sequence[int] | None = None) -> tuple:
         """5 %, 50 % and 95 % points over the first n samples, for growing n.
 
         Returns (counts, array of shape (len(counts), 2 vehicles, 3)).
         """
-        if counts is None:
-            counts = np.unique(np.geomspace(50, self.n, 12).astype(int))
-        counts = [int(c) for c in counts if 2 <= c <= self.n]
-        out = np.array([[self.range_mph(j, n=c) for j in (0, 1)] for c in counts])
-        return np.array(counts), out
+        pick = np.unique(np.geomspace(50, self.n, 12).astype(int)) if counts is None else counts
+        used = [int(c) for c in pick if 2 <= c <= self.n]
+        out = np.array([[self.range_mph(j, n=c) for j in (0, 1)] for c in used])
+        return np.array(used), out
 
-    def rank_correlations(self, vehicle):
+    def rank_correlations(self, vehicle: int) -> dict:
         """Spearman rank correlation of each varied input with the impact speed."""
         from scipy.stats import spearmanr
 
@@ -718,11 +1114,11 @@ class StudyResult:
             out[k] = float(spearmanr(x, v).statistic) if np.ptp(x) > 0 else 0.0
         return dict(sorted(out.items(), key=lambda kv: -abs(kv[1])))
 
-    def lines(self):
+    def lines(self) -> list:
         out = [
             f"Monte Carlo study: {self.n} samples, seed {self.seed}, {int(self.valid.sum())} valid"
         ]
-        for j, name in ((0, "Chevrolet (veh 1)"), (1, "Ford (veh 2)")):
+        for j, name in enumerate(self.labels):
             lo, mid, hi = self.range_mph(j)
             out.append(
                 f"  {name}: impact speed {mid:.1f} mph, 5-95 % range {lo:.1f} … {hi:.1f} mph"
@@ -731,27 +1127,27 @@ class StudyResult:
         if bad.any():
             out.append(
                 f"  WARNING: {int(bad.sum())} samples ({100 * bad.mean():.1f} %) left out "
-                f"of the ranges (the re-aimed runs did not land within 1 ft of the rest "
-                f"positions, or did not stop); they differ most in "
+                f"of the ranges (the re-aimed runs did not land within {self.max_miss_ft:g} ft "
+                f"of the rest positions, or did not stop); they differ most in "
                 + "; ".join(
                     f"{k} (mean {a:.4g} vs {b:.4g})" for k, a, b in self.excluded_shift()[:2]
                 )
             )
             if bad.mean() > 0.1:
                 out.append(
-                    "  POOR: more than 10 % of the samples were left out: the linearised "
-                    "re-fit is not adequate for input spreads this wide, and the ranges "
+                    "  POOR: more than 10 % of the samples were left out: the re-aim "
+                    "is not adequate for input spreads this wide, and the ranges "
                     "above are NOT reliable (narrow the inputs, or fit each case with "
                     "masslib.studies.fit)"
                 )
         return out
 
     @property
-    def reliable(self):
+    def reliable(self) -> bool:
         """False when more than 10 % of the samples had to be left out."""
         return bool((~self.valid).mean() <= 0.1)
 
-    def excluded_shift(self):
+    def excluded_shift(self) -> list:
         """Inputs sorted by how much the left-out samples differ from the valid ones.
 
         Returns a list of (name, mean over left-out, mean over valid), largest
@@ -768,64 +1164,49 @@ class StudyResult:
                 rows.append((abs(a - b) / sd, k, a, b))
         return [(k, a, b) for _, k, a, b in sorted(rows, reverse=True)]
 
-    def __str__(self):
+    def __str__(self) -> str:
         return "\n".join(self.lines())
 
 
-def draw(distributions, n, seed):
-    """Samples of every input (fixed order of :data:`INPUTS`), checked."""
-    n = int(validate.in_range("n", n, "samples", 1, 1e7))
-    rng = np.random.default_rng(seed)
-    out = {}
-    for name in INPUTS:
-        d = _as_distribution(name, distributions[name])
-        _check_distribution(name, d)
-        x = np.asarray(d.sample(rng, n), dtype=float)
-        _check_values(name, x)
-        out[name] = x
-    return out
-
-
 def run_study(
-    distributions=None,
-    n=1000,
-    seed=0,
+    chain: Chain,
+    distributions: Mapping | None = None,
+    n: int = 1000,
+    seed: int = 0,
     *,
-    case=None,
-    check=True,
-    max_miss_ft=1.0,
-    tornado=True,
-    chain=None,
+    check: bool = True,
+    max_miss_ft: float = 1.0,
+    tornado: bool = True,
 ) -> StudyResult:
-    """Monte Carlo through batch TRAJECT and CRASH for the broadside case.
+    """Monte Carlo through batch TRAJECT and CRASH for a study case.
 
     Parameters
     ----------
+    chain : Chain
+        From :func:`build_chain` (build it once, reuse it for many studies).
     distributions : dict, optional
-        Name → distribution for every name of :data:`INPUTS`; default
-        :func:`broadside_inputs`.
+        Name → distribution for every input of ``chain.inputs``; default
+        :func:`default_inputs` of the chain's case.
     n : int
         Number of samples.
     seed : int
         Seed of ``numpy.random.default_rng``; same seed, same result.
     check : bool
         Verify every sample by a run from its final separation state (the
-        default); without it every sample gets the Gauss–Newton step and
-        CRASH runs on it unverified.
+        default); without it every sample gets one correction and CRASH
+        runs on it unverified.
     max_miss_ft : float
         Samples whose re-aimed rest position misses by more are invalid.
     tornado : bool
         Also compute the one-at-a-time swings (:func:`tornado_data`).
     """
-    from masslib.cases import broadside
-
-    case = broadside() if case is None else case
-    dists = broadside_inputs(case) if distributions is None else dict(distributions)
-    missing = [k for k in INPUTS if k not in dists]
-    if missing:
-        raise validate.InputError(f"distributions: missing {missing}")
-    chain = build_chain(case) if chain is None else chain
-    s = draw(dists, n, seed)
+    if not isinstance(chain, Chain):
+        raise validate.InputError(
+            f"run_study needs a Chain from build_chain(), got {type(chain).__name__}; the "
+            f"broadside's study is masslib.cases.broadside_studies.broadside_study()"
+        )
+    dists = default_inputs(chain.case) if distributions is None else dict(distributions)
+    s = draw(chain, dists, n, seed)
     out = forward(chain, s, check=check)
     valid = out["crash_ok"] & out["stopped"].all(axis=1)
     if check:
@@ -840,35 +1221,39 @@ def run_study(
         seed=seed,
         chain=chain,
         passes=out["passes"],
+        traject_runs=out["traject_runs"],
+        max_miss_ft=max_miss_ft,
     )
     if tornado:
         res.tornado = tornado_data(chain, dists)
     return res
 
 
-def tornado_data(chain, distributions, lo=5.0, hi=95.0):
+def tornado_data(chain: Chain, distributions: Mapping, lo: float = 5.0, hi: float = 95.0) -> dict:
     """One-at-a-time swings: each input at its 5th and 95th percentile, others nominal.
+
+    Every swing goes through the checked chain (:func:`forward`).
 
     Returns
     -------
     dict
-        ``nominal`` (2,) impact speeds, and ``rows``: list of (name, low
+        ``nominal`` (2,) impact speeds, ``rows``: list of (name, low
         value, high value, (2,) speeds at low, (2,) speeds at high), sorted
-        by the larger of the two vehicles' swings, largest first.
+        by the larger of the two vehicles' swings, largest first, and
+        ``percentiles`` (lo, hi).
     """
-    names = list(INPUTS)
-    dists = {k: _as_distribution(k, distributions[k]) for k in names}
+    names = list(chain.inputs)
+    dists = {k: as_distribution(k, distributions[k]) for k in names}
     nominal = {k: dists[k].nominal for k in names}
-    cols = {k: [nominal[k]] for k in names}
+    cols: dict = {k: [nominal[k]] for k in names}
     for name in names:
         for q in (lo, hi):
             for k in names:
                 cols[k].append(dists[name].percentile(q) if k == name else nominal[k])
     s = {k: np.array(v, dtype=float) for k, v in cols.items()}
     for k, x in s.items():
-        _check_values(k, x)
-    out = forward(chain, s, check=False)
-    v = out["impact_speed_mph"]
+        check_values(chain, k, x)
+    v = forward(chain, s)["impact_speed_mph"]
     rows = []
     for i, name in enumerate(names):
         a, b = v[1 + 2 * i], v[2 + 2 * i]
@@ -877,76 +1262,51 @@ def tornado_data(chain, distributions, lo=5.0, hi=95.0):
     return {"nominal": v[0], "rows": rows, "percentiles": (lo, hi)}
 
 
-def plot_tornado(result, vehicle=0, ax=None, top=8):
-    """Tornado plot of the one-at-a-time swings of one vehicle's impact speed."""
-    import matplotlib.pyplot as plt
+# ------------------------------------------------- names of masslib 0.2.0
+_MOVED = {
+    "broadside_inputs": "masslib.cases.broadside_studies",
+    "INPUTS": "masslib.cases.broadside_studies",
+    "plot_tornado": "masslib.studies.plots",
+    "plot_convergence": "masslib.studies.plots",
+}
 
-    if ax is None:
-        ax = plt.figure(figsize=(7, 4)).add_subplot()
-    t = result.tornado if isinstance(result, StudyResult) else result
-    nom = float(t["nominal"][vehicle])
-    rows = sorted(t["rows"], key=lambda r: -abs(r[4][vehicle] - r[3][vehicle]))[:top][::-1]
-    for y, (name, _a, _b, va, vb) in enumerate(rows):
-        lo_v, hi_v = va[vehicle], vb[vehicle]
-        ax.barh(
-            y,
-            lo_v - nom,
-            left=nom,
-            color="tab:blue",
-            label=f"input at {t['percentiles'][0]:g} %" if y == 0 else None,
+
+def __getattr__(name: str) -> Any:
+    """The broadside defaults and the plots moved out; their old names work for one release."""
+    if name in _MOVED:
+        import importlib
+
+        new = _MOVED[name]
+        warnings.warn(
+            f"masslib.studies.uncertainty.{name} moved to {new}.{name}; the old name "
+            f"goes in the next release",
+            DeprecationWarning,
+            stacklevel=2,
         )
-        ax.barh(
-            y,
-            hi_v - nom,
-            left=nom,
-            color="tab:orange",
-            label=f"input at {t['percentiles'][1]:g} %" if y == 0 else None,
-        )
-    ax.set_yticks(range(len(rows)), [r[0] for r in rows])
-    ax.axvline(nom, color="k", lw=0.8)
-    ax.set_xlabel(f"impact speed of vehicle {vehicle + 1} (mph)")
-    ax.set_title(f"Sensitivity (tornado), vehicle {vehicle + 1}: nominal {nom:.1f} mph")
-    ax.legend(loc="lower right", fontsize=8)
-    return ax
-
-
-def plot_convergence(result, ax=None, counts=None):
-    """5 %, 50 % and 95 % impact speeds against the number of samples."""
-    import matplotlib.pyplot as plt
-
-    if ax is None:
-        ax = plt.figure(figsize=(7, 4)).add_subplot()
-    n, r = result.convergence(counts)
-    for j, color in ((0, "tab:blue"), (1, "tab:red")):
-        for q, style in ((0, "--"), (1, "-"), (2, "--")):
-            ax.plot(
-                n,
-                r[:, j, q],
-                style,
-                color=color,
-                label=(f"vehicle {j + 1}: 5 %, median, 95 %" if q == 1 else None),
-            )
-    ax.set_xscale("log")
-    ax.set_xlabel("number of samples")
-    ax.set_ylabel("impact speed (mph)")
-    ax.set_title("Convergence of the Monte Carlo ranges")
-    ax.legend(fontsize=8)
-    return ax
+        return getattr(importlib.import_module(new), name)
+    raise AttributeError(f"module 'masslib.studies.uncertainty' has no attribute {name!r}")
 
 
 __all__ = [
     "Uniform",
     "Normal",
     "Resample",
-    "INPUTS",
-    "broadside_inputs",
+    "Distribution",
+    "as_distribution",
+    "InputSpec",
+    "StudyCase",
+    "default_inputs",
+    "with_changes",
+    "check_values",
+    "draw",
+    "Surrogate",
+    "Chain",
     "build_chain",
     "forward",
-    "draw",
     "run_study",
     "StudyResult",
     "tornado_data",
-    "plot_tornado",
-    "plot_convergence",
-    "Chain",
+    "SEPARATION_STEPS",
+    "CORNERING_STIFFNESS_LBF_PER_DEG",
+    "WEIGHT_LBF",
 ]

@@ -1,0 +1,90 @@
+"""Figures of the studies (matplotlib): tornado and convergence plots of a Monte Carlo study.
+
+The computation lives in :mod:`masslib.studies.uncertainty`; these functions
+only draw its results, so the computing modules never import matplotlib.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from typing import Any
+
+from masslib import validate
+from masslib.studies.uncertainty import StudyResult
+
+
+def _axes(ax: Any) -> Any:
+    if ax is None:
+        import matplotlib.pyplot as plt
+
+        ax = plt.figure(figsize=(7, 4)).add_subplot()
+    return ax
+
+
+def plot_tornado(result: Any, vehicle: int = 0, ax: Any = None, top: int = 8) -> Any:
+    """Tornado plot of the one-at-a-time swings of one vehicle's impact speed.
+
+    Parameters
+    ----------
+    result : StudyResult or dict
+        A study run with ``tornado=True``, or the dict of
+        :func:`masslib.studies.uncertainty.tornado_data`.
+    vehicle : int
+        0 or 1.
+    ax : matplotlib Axes, optional
+    top : int
+        Number of inputs shown (largest swings).
+    """
+    ax = _axes(ax)
+    t = result.tornado if isinstance(result, StudyResult) else result
+    if t is None:
+        raise validate.InputError("result has no tornado data: run the study with tornado=True")
+    nom = float(t["nominal"][vehicle])
+    rows = sorted(t["rows"], key=lambda r: -abs(r[4][vehicle] - r[3][vehicle]))[:top][::-1]
+    for y, (_name, _a, _b, va, vb) in enumerate(rows):
+        ax.barh(
+            y,
+            va[vehicle] - nom,
+            left=nom,
+            color="tab:blue",
+            label=f"input at {t['percentiles'][0]:g} %" if y == 0 else None,
+        )
+        ax.barh(
+            y,
+            vb[vehicle] - nom,
+            left=nom,
+            color="tab:orange",
+            label=f"input at {t['percentiles'][1]:g} %" if y == 0 else None,
+        )
+    ax.set_yticks(range(len(rows)), [r[0] for r in rows])
+    ax.axvline(nom, color="k", lw=0.8)
+    ax.set_xlabel(f"impact speed of vehicle {vehicle + 1} (mph)")
+    ax.set_title(f"Sensitivity (tornado), vehicle {vehicle + 1}: nominal {nom:.1f} mph")
+    ax.legend(loc="lower right", fontsize=8)
+    return ax
+
+
+def plot_convergence(
+    result: StudyResult, ax: Any = None, counts: Sequence[int] | None = None
+) -> Any:
+    """5 %, 50 % and 95 % impact speeds against the number of samples."""
+    ax = _axes(ax)
+    n, r = result.convergence(counts)
+    for j, color in ((0, "tab:blue"), (1, "tab:red")):
+        for q, style in ((0, "--"), (1, "-"), (2, "--")):
+            ax.plot(
+                n,
+                r[:, j, q],
+                style,
+                color=color,
+                label=(f"vehicle {j + 1}: 5 %, median, 95 %" if q == 1 else None),
+            )
+    ax.set_xscale("log")
+    ax.set_xlabel("number of samples")
+    ax.set_ylabel("impact speed (mph)")
+    ax.set_title("Convergence of the Monte Carlo ranges")
+    ax.legend(fontsize=8)
+    return ax
+
+
+__all__ = ["plot_tornado", "plot_convergence"]
