@@ -266,12 +266,24 @@ def test_student_exercises_are_in_sync_with_solutions():
         assert (EXERCISES / src.name).read_text(encoding="utf-8") == build.student_text(src)
 
 
-def test_at_least_twelve_exercises_each_with_hidden_tests():
+def test_every_solution_is_an_exercise_with_hidden_tests_and_the_readme_lists_each():
+    # solutions/ is the single source: the count comes from it, never from a constant
+    sources = build.solution_notebooks(SOLUTIONS)
+    ids = [re.match(r"(ex\d\d)_", p.name).group(1) for p in sources]
+    assert ids == [f"ex{i:02d}" for i in range(1, len(ids) + 1)], "exercise numbers have gaps"
     refs = grader.load_references(SOLUTIONS)
-    assert len(refs) >= 12
-    assert sorted(refs) == sorted(keys.registry())
+    assert sorted(refs) == ids == sorted(keys.registry())
+    for src in sources:
+        assert (SOLUTIONS / "tests" / f"test_{src.stem}.py").is_file(), src.name
+        assert (EXERCISES / src.name).is_file(), src.name
     for ref in refs.values():
         assert ref.max_points > 0 and ref.locked and ref.solutions
+
+    readme = (ROOT / "README.md").read_text(encoding="utf-8")
+    stated = re.search(r"There are (\d+) exercises", readme)
+    assert stated and int(stated.group(1)) == len(ids), "README's exercise count"
+    table = "\n".join(line for line in readme.splitlines() if line.startswith("|"))
+    assert sorted(set(re.findall(r"\b(ex\d\d)\b", table))) == ids, "README's exercise table"
 
 
 def test_student_notebooks_hold_no_solution():
