@@ -26,15 +26,24 @@ of chapter V is 386.4 in/s², i.e. g = 32.2 ft/s².
 from __future__ import annotations
 
 import math
+from typing import TYPE_CHECKING, TypeVar
+
+if TYPE_CHECKING:
+    import numpy as np
+
+#: A scalar or an array of them: every conversion works elementwise.
+Num = TypeVar("Num", float, "np.ndarray")
+
+#: Inches per foot.
+IN_PER_FT = 12.0
 
 #: Standard gravity as the report uses it, in/s² (chapter V, Table 5-5 note).
 G_IN_S2 = 386.4
 #: The same in ft/s² (eq 5-1 hand calculation).
-G_FT_S2 = G_IN_S2 / 12.0
+G_FT_S2 = G_IN_S2 / IN_PER_FT
 #: The exact standard gravity 9.80665 m/s² in ft/s², for comparison only.
 G_FT_S2_STANDARD = 9.80665 / 0.3048
 
-IN_PER_FT = 12.0
 FT_PER_MILE = 5280.0
 S_PER_HOUR = 3600.0
 #: 1 mph = 17.6 in/s exactly.
@@ -43,7 +52,7 @@ IN_S_PER_MPH = FT_PER_MILE * IN_PER_FT / S_PER_HOUR
 FT_S_PER_MPH = FT_PER_MILE / S_PER_HOUR
 RAD_PER_DEG = math.pi / 180.0
 #: One ft·lbf is 12 in·lbf.
-IN_LBF_PER_FT_LBF = 12.0
+IN_LBF_PER_FT_LBF = IN_PER_FT
 
 #: The skid-to-stop constant as printed in eq 6-2 (S = sqrt(30 d f)).
 SKID_CONSTANT_REPORT = 30.0
@@ -51,61 +60,61 @@ SKID_CONSTANT_REPORT = 30.0
 SKID_CONSTANT_EXACT = 2.0 * G_FT_S2 / FT_S_PER_MPH**2
 
 
-def mph_to_in_s(speed_mph):
+def mph_to_in_s(speed_mph: Num) -> Num:
     """Speed in mph → in/s."""
     return speed_mph * IN_S_PER_MPH
 
 
-def in_s_to_mph(speed_in_s):
+def in_s_to_mph(speed_in_s: Num) -> Num:
     """Speed in in/s → mph."""
     return speed_in_s / IN_S_PER_MPH
 
 
-def mph_to_ft_s(speed_mph):
+def mph_to_ft_s(speed_mph: Num) -> Num:
     """Speed in mph → ft/s."""
     return speed_mph * FT_S_PER_MPH
 
 
-def ft_s_to_mph(speed_ft_s):
+def ft_s_to_mph(speed_ft_s: Num) -> Num:
     """Speed in ft/s → mph."""
     return speed_ft_s / FT_S_PER_MPH
 
 
-def ft_to_in(length_ft):
+def ft_to_in(length_ft: Num) -> Num:
     """Length in ft → in."""
     return length_ft * IN_PER_FT
 
 
-def in_to_ft(length_in):
+def in_to_ft(length_in: Num) -> Num:
     """Length in in → ft."""
     return length_in / IN_PER_FT
 
 
-def deg_to_rad(angle_deg):
+def deg_to_rad(angle_deg: Num) -> Num:
     """Angle in degrees → radians."""
     return angle_deg * RAD_PER_DEG
 
 
-def rad_to_deg(angle_rad):
+def rad_to_deg(angle_rad: Num) -> Num:
     """Angle in radians → degrees."""
     return angle_rad / RAD_PER_DEG
 
 
-def weight_to_mass(weight_lbf):
+def weight_to_mass(weight_lbf: Num) -> Num:
     """Vehicle weight in lbf → mass in lbf·s²/in (÷ 386.4, chapter V)."""
     return weight_lbf / G_IN_S2
 
 
-def mass_to_weight(mass_lbf_s2_in):
+def mass_to_weight(mass_lbf_s2_in: Num) -> Num:
     """Mass in lbf·s²/in → weight in lbf (× 386.4)."""
     return mass_lbf_s2_in * G_IN_S2
 
 
-def in_lbf_to_ft_lbf(energy_in_lbf):
+def in_lbf_to_ft_lbf(energy_in_lbf: Num) -> Num:
     """Energy in in·lbf → ft·lbf."""
     return energy_in_lbf / IN_LBF_PER_FT_LBF
 
 
-def wrap_deg(angle_deg):
+def wrap_deg(angle_deg: Num) -> Num:
     """Wrap an angle in degrees to the interval [0, 360)."""
     return angle_deg % 360.0

@@ -9,6 +9,10 @@ silently wrong reconstruction.
 from __future__ import annotations
 
 import math
+from typing import TYPE_CHECKING, Any
+
+if TYPE_CHECKING:
+    from masslib.limits import Range
 
 
 class InputError(ValueError):
@@ -28,7 +32,7 @@ def _unit(unit):
     return f" {unit}" if unit else ""
 
 
-def finite(name: str, value, unit: str = "") -> float:
+def finite(name: str, value: Any, unit: str = "") -> float:
     """Return ``value`` as a float, or raise if it is not a finite number."""
     try:
         x = float(value)
@@ -46,7 +50,7 @@ def finite(name: str, value, unit: str = "") -> float:
 
 def in_range(
     name: str,
-    value,
+    value: Any,
     unit: str,
     lo: float = -math.inf,
     hi: float = math.inf,
@@ -71,12 +75,19 @@ def in_range(
     return x
 
 
-def positive(name: str, value, unit: str, hi: float = math.inf) -> float:
+def positive(name: str, value: Any, unit: str, hi: float = math.inf) -> float:
     """A strictly positive finite value (mass, inertia, track, …)."""
     return in_range(name, value, unit, 0.0, hi, lo_open=True)
 
 
-def per_wheel(name: str, value, unit: str, lo=-math.inf, hi=math.inf, **kw) -> tuple:
+def per_wheel(
+    name: str,
+    value: Any,
+    unit: str,
+    lo: float = -math.inf,
+    hi: float = math.inf,
+    **kw: bool,
+) -> tuple[float, ...]:
     """Expand a scalar to four wheels or check a 4-sequence; range-check each.
 
     Wheel order is the report's: 1 right front, 2 left front, 3 right rear,
@@ -96,14 +107,14 @@ def per_wheel(name: str, value, unit: str, lo=-math.inf, hi=math.inf, **kw) -> t
     )
 
 
-def within(name: str, value, limit) -> float:
+def within(name: str, value: Any, limit: Range) -> float:
     """Check ``value`` against a :class:`masslib.limits.Range`; return it as a float."""
     return in_range(
         name, value, limit.unit, limit.lo, limit.hi, lo_open=limit.lo_open, hi_open=limit.hi_open
     )
 
 
-def per_wheel_within(name: str, value, limit) -> tuple:
+def per_wheel_within(name: str, value: Any, limit: Range) -> tuple[float, ...]:
     """:func:`per_wheel` against a :class:`masslib.limits.Range`."""
     return per_wheel(
         name, value, limit.unit, limit.lo, limit.hi, lo_open=limit.lo_open, hi_open=limit.hi_open

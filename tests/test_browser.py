@@ -42,7 +42,8 @@ CHROMIUM_ARGS = [
 KERNEL_READY = """() => {
   const w = window.jupyterapp.shell.currentWidget;
   const k = w && w.sessionContext && w.sessionContext.session && w.sessionContext.session.kernel;
-  return !!(k && w.sessionContext.isReady && k.connectionStatus === 'connected' && k.status === 'idle');
+  return !!(k && w.sessionContext.isReady && k.connectionStatus === 'connected'
+            && k.status === 'idle');
 }"""
 CELLS_RAN = """() => Array.from(document.querySelectorAll('.jp-InputPrompt'))
   .some(e => /\\[[0-9*]+\\]/.test(e.textContent))"""
@@ -101,7 +102,7 @@ def jupyter(tmp_path):
                 break
             except OSError:
                 if proc.poll() is not None:
-                    raise RuntimeError((tmp_path / "jupyter.log").read_text())
+                    raise RuntimeError((tmp_path / "jupyter.log").read_text()) from None
                 time.sleep(0.5)
         else:
             raise RuntimeError("JupyterLab did not start within 60 s")

@@ -367,3 +367,28 @@ def test_vehicle_corners_match_vehicle_outline():
     mine = vehicle_corners_ft(v.front_bumper_in, v.rear_bumper_in, v.width_in, 3.0, -2.0, 182.0)
     ref = v.outline_ft(3.0, -2.0, 182.0)
     assert sorted(map(tuple, np.round(mine, 9))) == sorted(map(tuple, np.round(ref, 9)))
+
+
+# ---------------------------------------------------------------- key names
+def test_key_names_are_the_table_bytes():
+    from masslib.devices.workstation import gdu as g
+
+    # written by hand from Tables 5-3/5-4 (V = 56h and CR = 0Dh, corrected)
+    expected = {
+        "STX": 0x02,
+        "ETX": 0x03,
+        "BS": 0x08,
+        "CR": 0x0D,
+        "DC1": 0x11,
+        "DC3": 0x13,
+        "CAN": 0x18,
+        "IMPACT_FIXED": ord("O"),
+        "VEHICLE_FIXED": 0x56,
+        "MAGNIFY": ord("X"),
+        "ALPHANUMERIC": ord("A"),
+        "GRAPHIC": ord("G"),
+    }
+    for name, code in expected.items():
+        assert g.Key[name] == code, name
+    for name in ("STX", "ETX", "BS", "CR", "CAN", "DC1", "DC3"):
+        assert getattr(g, name) == bytes([expected[name]]), name

@@ -187,10 +187,10 @@ def test_pre_crash_area_execute_and_combined_display(session, tmp_path):
 def test_tablet_panel_click_becomes_a_pick(tmp_path):
     from matplotlib.backend_bases import MouseEvent
 
+    from masslib.cases.session import broadside_drawing
     from masslib.devices.workstation import tablet as tb
     from masslib.interactive.workstation import TabletPanel
     from masslib.workstation import Workstation
-    from masslib.cases.session import broadside_drawing
 
     panel = TabletPanel(Workstation(tmp_path), broadside_drawing())
     before = panel.image.value

@@ -271,3 +271,14 @@ def test_random_picks_give_only_valid_packets(seq):
         assert vehicle in ((1, 2) if "v" in spec.prefix else (0,))
         assert zone in ((1, 2) if "z" in spec.prefix else (0,))
         assert all(spec.lo <= v <= spec.hi for v in values)
+
+
+def test_command_names_cover_table_5_1_once():
+    from masslib.devices.workstation.tablet_controller import Cmd
+
+    assert {int(c) for c in Cmd} == set(COMMANDS)
+    assert len({int(c) for c in Cmd}) == len(Cmd)  # no alias: one name per byte
+    # a few by hand from Table 5-1 and the two course-defined codes
+    assert (Cmd.NEW_FILE, Cmd.OLD_FILE, Cmd.SAVE_FILE) == (0x43, 0x44, 0x41)
+    assert (Cmd.BACKGROUND_POINT, Cmd.END_POLYLINE, Cmd.TERMINATE) == (0x2D, 0x2C, 0x3F)
+    assert all(type(spec.code) is int for spec in COMMANDS.values())

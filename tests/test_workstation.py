@@ -324,3 +324,11 @@ def test_random_picks_through_the_whole_workstation(tmp_path_factory, seq):
     assert all(documented(r) for r in ws.os.responses)
     assert set(ws.beep_kinds()) <= {"short", "long", "buzz"}
     assert ws.os.library.read_bytes(1) == disk
+
+
+def test_save_with_no_file_open_is_rejected_not_raised():
+    os_ = MassOS()
+    r = os_.save()
+    assert not r.ok and r.message.startswith("NOTHING TO SAVE")
+    assert r.message.startswith(REJECT_PREFIXES)
+    assert os_.files() == []

@@ -41,16 +41,18 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from typing import Any, Sequence
 
 import numpy as np
 
 from masslib.physics import handcalc, impact, trajectory
 from masslib.physics.vehicle import Vehicle
+from masslib.units import IN_PER_FT
 
 RECONSTRUCTED = "reconstructed (the report's scale drawing, Fig. 5-5, is missing)"
 
 #: The report's published numbers, by table.
-REPORT = {
+REPORT: dict[str, Any] = {
     "table_5_5": {
         "chevrolet": dict(
             a_in=58.1,
@@ -151,7 +153,7 @@ def _cross(a, b):
 def _place_cg(start, slide_dir, force_unit, moment_arm_in):
     """Slide a c.g. along ``slide_dir`` until the impulse has the given moment arm."""
     m0 = _cross(-start, force_unit)  # impact point is the origin
-    s = (m0 - moment_arm_in / 12.0) / _cross(slide_dir, force_unit)
+    s = (m0 - moment_arm_in / IN_PER_FT) / _cross(slide_dir, force_unit)
     return start + s * slide_dir
 
 
@@ -194,10 +196,10 @@ class BroadsideCase:
     report: dict = field(default_factory=lambda: REPORT)
 
     @property
-    def vehicles(self):
+    def vehicles(self) -> tuple[Vehicle, Vehicle]:
         return (self.chevrolet, self.ford)
 
-    def zones(self, i):
+    def zones(self, i: int) -> list[trajectory.Zone]:
         """Friction zones of vehicle ``i``: the Ford has the grass beyond the edge."""
         if i == 0:
             return []
@@ -210,7 +212,7 @@ class BroadsideCase:
             )
         ]
 
-    def simulate(self, i, **overrides):
+    def simulate(self, i: int, **overrides: Any) -> trajectory.Trajectory:
         """Post-crash TRAJECT run of vehicle ``i`` (0 Chevrolet, 1 Ford).
 
         Keyword arguments override any input of :func:`masslib.physics.trajectory.simulate`.
@@ -218,7 +220,7 @@ class BroadsideCase:
         if i not in (0, 1):
             raise ValueError(f"i = {i!r}: vehicle index must be 0 (Chevrolet) or 1 (Ford)")
         x, y = self.scene.separation_ft[i]
-        args = dict(
+        args: dict[str, Any] = dict(
             speed_mph=self.post_speed_mph[i],
             heading_deg=self.scene.heading_deg[i],
             velocity_direction_deg=self.scene.post_direction_deg[i],
@@ -234,7 +236,9 @@ class BroadsideCase:
         args.update(overrides)
         return trajectory.simulate(self.vehicles[i], **args)
 
-    def crash(self, traj_pair=None, **overrides):
+    def crash(
+        self, traj_pair: Sequence[trajectory.Trajectory] | None = None, **overrides: Any
+    ) -> impact.ImpactResult:
         """CRASH (Table 4-3 solution) with the separation state of the case.
 
         With ``traj_pair`` (two Trajectory objects) the separation speeds,
@@ -250,7 +254,7 @@ class BroadsideCase:
                 self.scene.post_direction_deg,
                 self.post_yaw_rate_deg_s,
             )
-        args = dict(
+        args: dict[str, Any] = dict(
             mass=(self.chevrolet.mass, self.ford.mass),
             yaw_inertia=(self.chevrolet.yaw_inertia, self.ford.yaw_inertia),
             post_speed_mph=speed,
@@ -261,7 +265,7 @@ class BroadsideCase:
         args.update(overrides)
         return impact.solve_impact(**args)
 
-    def hand_calculation(self):
+    def hand_calculation(self) -> tuple[float, float]:
         """Eq 5-1 for both vehicles, with the report's μ and slide lengths (mph)."""
         e = REPORT["eq_5_1"]
         mu_f = handcalc.weighted_friction(e["ford"]["mus"], e["ford"]["fractions"])
@@ -291,13 +295,16 @@ def _scene(chevrolet, ford):
     )
     f = _e(res.impulse_direction_deg)  # unit impulse on the Ford
     c1 = _place_cg(
-        -chevrolet.front_bumper_in / 12.0 * _e(heading[0]),
+        -chevrolet.front_bumper_in / IN_PER_FT * _e(heading[0]),
         _e(heading[0] + 90.0),
         -f,
         t10["moment_arm_in"][0],
     )
     c2 = _place_cg(
-        -ford.width_in / 24.0 * _e(heading[1] + 90.0), _e(heading[1]), f, t10["moment_arm_in"][1]
+        -ford.width_in / (2 * IN_PER_FT) * _e(heading[1] + 90.0),
+        _e(heading[1]),
+        f,
+        t10["moment_arm_in"][1],
     )
     xg = GRASS_EDGE_X_FT
     road = (

@@ -25,14 +25,23 @@ the initial yaw-rate guess for the Ford (0) and the integration times are
 
 from __future__ import annotations
 
+import os
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
 
+from masslib.devices.workstation.gdu import CR, ETX, STX
+from masslib.devices.workstation.tablet_controller import Cmd
 from masslib.workstation import Workstation
 from masslib.workstation.drawing import ScaleDrawing, scene_drawing
 
+if TYPE_CHECKING:
+    from masslib.cases.broadside import BroadsideCase
+
 
 def broadside_drawing(
-    case=None, scale_ft_per_in: float = 10.0, impact_in: tuple = (10.0, 3.5)
+    case: BroadsideCase | None = None,
+    scale_ft_per_in: float = 10.0,
+    impact_in: tuple[float, float] = (10.0, 3.5),
 ) -> ScaleDrawing:
     """The reconstructed broadside scale drawing (Fig. 5-5 is missing from the report)."""
     if case is None:
@@ -40,9 +49,6 @@ def broadside_drawing(
 
         case = broadside()
     return scene_drawing(case.scene, scale_ft_per_in, impact_in)
-
-
-CTRL_B, CTRL_C, CR = b"\x02", b"\x03", b"\x0d"
 
 
 @dataclass
@@ -62,7 +68,7 @@ def _num(code, *values):
     return [("press", code), *[("number", v) for v in values]]
 
 
-def session_steps(drawing: ScaleDrawing, case) -> list[Step]:
+def session_steps(drawing: ScaleDrawing, case: BroadsideCase) -> list[Step]:
     """The walk-through as a list of :class:`Step` (see the module docstring)."""
     ch, fo = case.chevrolet, case.ford
     cs = (
@@ -70,45 +76,47 @@ def session_steps(drawing: ScaleDrawing, case) -> list[Step]:
         round(fo.cornering_stiffness_lbf_per_deg[0] * 100),
     )
     steps = [
-        Step("new file 1", _num(0x43, 1)),
-        Step("post-crash data mode", [("press", 0x3D)]),
+        Step("new file 1", _num(Cmd.NEW_FILE, 1)),
+        Step("post-crash data mode", [("press", Cmd.POST_CRASH_MODE)]),
         Step(
             "image area: right edge of the 20 in square",
-            [("press", 0x35), ("pick", drawing.image_area_pick_in)],
+            [("press", Cmd.IMAGE_AREA), ("pick", drawing.image_area_pick_in)],
         ),
-        Step("scale 10 ft/in", _num(0x34, round(drawing.scale_ft_per_in))),
-        Step("two vehicles", _num(0x32, 2)),
+        Step("scale 10 ft/in", _num(Cmd.SCALE, round(drawing.scale_ft_per_in))),
+        Step("two vehicles", _num(Cmd.N_VEHICLES, 2)),
         Step(
             "times: 0 s, 10 s, step 0.01 s (x 1000)",
-            _num(0x31, 0) + _num(0x30, 10000) + _num(0x2F, 10),
+            _num(Cmd.INITIAL_TIME, 0) + _num(Cmd.FINAL_TIME, 10000) + _num(Cmd.TIME_STEP, 10),
         ),
     ]
     for k, line in enumerate(drawing.background_in):
         steps.append(
             Step(
                 f"background line {k + 1}",
-                [("press", 0x2D)] + [("pick", p) for p in line] + [("press", "TERM-BG")],
+                [("press", Cmd.BACKGROUND_POINT)]
+                + [("pick", p) for p in line]
+                + [("press", "TERM-BG")],
             )
         )
-    steps.append(Step("impact point", [("press", 0x20), ("pick", drawing.impact_in)]))
+    steps.append(Step("impact point", [("press", Cmd.IMPACT_POINT), ("pick", drawing.impact_in)]))
     for i, v in enumerate((ch, fo)):
         veh = f"VEH{i + 1}"
         geo = [("press", veh)]
         for code, val in (
-            (0x28, v.a_in),
-            (0x27, v.b_in),
-            (0x26, v.tread_in),
-            (0x24, v.front_bumper_in),
-            (0x23, v.rear_bumper_in),
-            (0x22, v.width_in),
+            (Cmd.CG_TO_FRONT_AXLE, v.a_in),
+            (Cmd.CG_TO_REAR_AXLE, v.b_in),
+            (Cmd.TREAD, v.tread_in),
+            (Cmd.CG_TO_FRONT_BUMPER, v.front_bumper_in),
+            (Cmd.CG_TO_REAR_BUMPER, v.rear_bumper_in),
+            (Cmd.WIDTH, v.width_in),
         ):
             geo += _num(code, round(val * 10))
-        geo += _num(0x25, round(v.mass * 100))
+        geo += _num(Cmd.MASS, round(v.mass * 100))
         steps.append(Step(f"vehicle {i + 1} geometry and mass (Table 5-5, x 10 / x 100)", geo))
         steps.append(
             Step(
                 f"vehicle {i + 1} cornering stiffness (x 100) and rear steering",
-                _num(0x07, *[cs[i]] * 4) + _num(0x12, 0),
+                _num(Cmd.CORNERING_STIFFNESS, *[cs[i]] * 4) + _num(Cmd.REAR_STEER, 0),
             )
         )
         steer = [round(s) for s in case.steer_deg[i]]
@@ -117,72 +125,89 @@ def session_steps(drawing: ScaleDrawing, case) -> list[Step]:
         cmu = round(case.c_mu * 1e5)
         zone = (
             [("press", "ZONE1")]
-            + _num(0x14, 1)
-            + _num(0x11, *steer)
-            + _num(0x0F, 1)
-            + _num(0x0D, *te)
+            + _num(Cmd.N_STEER_ZONES, 1)
+            + _num(Cmd.FRONT_STEER, *steer)
+            + _num(Cmd.N_TRACTIVE_ZONES, 1)
+            + _num(Cmd.TRACTIVE_EFFORT, *te)
         )
         if i == 0:
-            zone += _num(0x0E, 1) + _num(0x09, *[mu] * 4) + _num(0x08, cmu)
+            zone += (
+                _num(Cmd.N_FRICTION_ZONES, 1)
+                + _num(Cmd.FRICTION, *[mu] * 4)
+                + _num(Cmd.VELOCITY_CORRECTION, cmu)
+            )
             steps.append(Step("vehicle 1 zone data (Tables 5-5 to 5-7)", zone))
         else:
             (x0, y0), (x1, y1) = drawing.boundary_in
             b1 = (x0 + 0.25 * (x1 - x0), y0 + 0.25 * (y1 - y0))
             b2 = (x0 + 0.75 * (x1 - x0), y0 + 0.75 * (y1 - y0))
-            zone += _num(0x0E, 2) + _num(0x09, *[mu] * 4) + _num(0x08, cmu)
-            zone += [("press", 0x0A), ("pick", b1), ("pick", b2), ("press", "ZONE2")]
-            zone += _num(0x09, *[round(case.mu_grass * 100)] * 4) + _num(0x08, cmu)
+            zone += (
+                _num(Cmd.N_FRICTION_ZONES, 2)
+                + _num(Cmd.FRICTION, *[mu] * 4)
+                + _num(Cmd.VELOCITY_CORRECTION, cmu)
+            )
+            zone += [
+                ("press", Cmd.FRICTION_BOUNDARY),
+                ("pick", b1),
+                ("pick", b2),
+                ("press", "ZONE2"),
+            ]
+            zone += _num(Cmd.FRICTION, *[round(case.mu_grass * 100)] * 4) + _num(
+                Cmd.VELOCITY_CORRECTION, cmu
+            )
             steps.append(Step("vehicle 2 zone data: asphalt zone 1, grass zone 2", zone))
     guesses = ((440, -100), (423, 0))  # eq 5-1 speeds (mph x 10); yaw-rate guesses (x 10)
     for i in range(2):
         cg, rest = drawing.cg_in[i], drawing.rest_in[i]
         acts = [
             ("press", f"VEH{i + 1}"),
-            ("press", 0x1F),
+            ("press", Cmd.INITIAL_POSITION),
             ("pick", cg),
-            ("press", 0x1E),
+            ("press", Cmd.INITIAL_DIRECTION),
             ("pick", cg),
             ("pick", drawing.along(i, "heading")),
-            ("press", 0x1D),
+            ("press", Cmd.INITIAL_VELOCITY_DIRECTION),
             ("pick", cg),
             ("pick", drawing.along(i, "velocity")),
         ]
-        acts += _num(0x1C, guesses[i][0]) + _num(0x1B, guesses[i][1])
+        acts += _num(Cmd.INITIAL_VELOCITY, guesses[i][0]) + _num(
+            Cmd.INITIAL_YAW_RATE, guesses[i][1]
+        )
         acts += [
-            ("press", 0x19),
+            ("press", Cmd.FINAL_POSITION),
             ("pick", rest),
-            ("press", 0x18),
+            ("press", Cmd.FINAL_DIRECTION),
             ("pick", rest),
             ("pick", drawing.along(i, "rest")),
         ]
         steps.append(Step(f"vehicle {i + 1} initial and final conditions", acts))
-    show = [("keys", CTRL_B + b"PO" + CR), ("play",), ("keys", CTRL_C)]
+    show = [("keys", STX + b"PO" + CR), ("play",), ("keys", ETX)]
     steps += [
-        Step("save file 1", _num(0x41, 1)),
-        Step("execute post-crash and watch", [("press", 0x39), *show]),
+        Step("save file 1", _num(Cmd.SAVE_FILE, 1)),
+        Step("execute post-crash and watch", [("press", Cmd.EXECUTE_POST_CRASH), *show]),
         Step(
             "iteration 1: separation speeds and yaw rates of Table 5-9",
             [("press", "VEH1")]
-            + _num(0x1C, 300)
-            + _num(0x1B, -110)
+            + _num(Cmd.INITIAL_VELOCITY, 300)
+            + _num(Cmd.INITIAL_YAW_RATE, -110)
             + [("press", "VEH2")]
-            + _num(0x1C, 400)
-            + _num(0x1B, 250)
-            + _num(0x41, 1)
-            + _num(0x41, 1)
-            + [("press", 0x39), *show],
+            + _num(Cmd.INITIAL_VELOCITY, 400)
+            + _num(Cmd.INITIAL_YAW_RATE, 250)
+            + _num(Cmd.SAVE_FILE, 1)
+            + _num(Cmd.SAVE_FILE, 1)
+            + [("press", Cmd.EXECUTE_POST_CRASH), *show],
         ),
         Step(
             "iteration 2: Ford rear wheels locked (-100 %)",
             [("press", "VEH2"), ("press", "ZONE1")]
-            + _num(0x0D, 0, 0, -1000, -1000)
-            + _num(0x41, 1)
-            + _num(0x41, 1)
-            + [("press", 0x39), *show],
+            + _num(Cmd.TRACTIVE_EFFORT, 0, 0, -1000, -1000)
+            + _num(Cmd.SAVE_FILE, 1)
+            + _num(Cmd.SAVE_FILE, 1)
+            + [("press", Cmd.EXECUTE_POST_CRASH), *show],
         ),
         Step(
             "execute crash and read the CRASH screen",
-            [("press", 0x3A), ("keys", CTRL_B + b"C" + CR)],
+            [("press", Cmd.EXECUTE_CRASH), ("keys", STX + b"C" + CR)],
         ),
     ]
     return steps
@@ -236,7 +261,9 @@ class SessionResult:
         }
 
 
-def broadside_session(library_dir=None, case=None) -> SessionResult:
+def broadside_session(
+    library_dir: str | os.PathLike[str] | None = None, case: BroadsideCase | None = None
+) -> SessionResult:
     """Replay the chapter V broadside session; see the module docstring.
 
     Parameters
@@ -258,6 +285,8 @@ def broadside_session(library_dir=None, case=None) -> SessionResult:
         run_step(ws, step)
         if "execute post-crash" in step.title or step.title.startswith("iteration"):
             out = ws.os.load_output(1, "post")
+            if out is None:
+                raise RuntimeError(f"session step {step.title!r} left no post-crash output")
             rests.append([tr["rest_position_ft"] for tr in out["tracks"]])
     crash_out = ws.os.load_output(1, "crash") or {}
     screen = ws.gdu.screen_text() or []

@@ -4,11 +4,14 @@ from __future__ import annotations
 
 import argparse
 import json
+from typing import Sequence
 
-from masslib.cases.broadside import REPORT, broadside
+from masslib.cases.broadside import REPORT, BroadsideCase, broadside
+from masslib.physics.impact import ImpactResult
+from masslib.physics.trajectory import Trajectory
 
 
-def compute():
+def compute() -> tuple[BroadsideCase, Sequence[Trajectory], ImpactResult]:
     """Run the whole case once and collect what the command prints."""
     case = broadside()
     runs = (case.simulate(0), case.simulate(1))
@@ -16,7 +19,7 @@ def compute():
     return case, runs, crash
 
 
-def as_json(case, runs, crash) -> dict:
+def as_json(case: BroadsideCase, runs: Sequence[Trajectory], crash: ImpactResult) -> dict:
     return {
         "impact_speed_mph": list(crash.impact_speed_mph),
         "impulse_lbf_s": crash.impulse_lbf_s,
@@ -34,7 +37,7 @@ def as_json(case, runs, crash) -> dict:
     }
 
 
-def table(case, runs, crash) -> str:
+def table(case: BroadsideCase, runs: Sequence[Trajectory], crash: ImpactResult) -> str:
     t9, t10, e51 = REPORT["table_5_9"], REPORT["table_5_10"], REPORT["eq_5_1"]
     hand = case.hand_calculation()
     rows = [
@@ -98,7 +101,7 @@ def table(case, runs, crash) -> str:
     return "\n".join(out)
 
 
-def main(argv=None) -> int:
+def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(
         prog="python -m masslib broadside",
         description="The report's broadside case: report beside masslib.",

@@ -20,7 +20,7 @@ import sys
 from masslib.grading.runner import ROOT
 
 
-def main(argv=None) -> int:
+def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(
         prog="python -m masslib.grading", description="graded exercises: grader, builder, bundle"
     )

@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import argparse
 import json
+from typing import Any
 
 
 def _test_json(test) -> dict:
@@ -35,7 +36,7 @@ def _test_json(test) -> dict:
     return out
 
 
-def main(argv=None) -> int:
+def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(
         prog="python -m masslib skidtest", description=__doc__.splitlines()[0]
     )
@@ -63,7 +64,7 @@ def main(argv=None) -> int:
         print(json.dumps([_test_json(t) for t in session.tests], indent=1))
         return 0
     print(session.table())
-    report = REPORT_TABLE_6_2 if args.site == "two" else REPORT_TABLE_6_3
+    report: dict[str, Any] = REPORT_TABLE_6_2 if args.site == "two" else REPORT_TABLE_6_3
     table = "6-2" if args.site == "two" else "6-3"
     print(f"\nThe report's Table {table}, as printed (some entries garbled, see errata):")
     print(

@@ -17,7 +17,7 @@ import json
 import tempfile
 
 
-def main(argv=None) -> int:
+def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(
         prog="python -m masslib workstation",
         description="Replay a MASS workstation session (chapter V).",

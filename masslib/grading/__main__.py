@@ -1,4 +1,7 @@
-"""``python -m masslib.grading``: the same as ``python -m masslib grading`` (:mod:`masslib.cli.grading`)."""
+"""``python -m masslib.grading``: the same as ``python -m masslib grading``.
+
+See :mod:`masslib.cli.grading`.
+"""
 
 import sys
 

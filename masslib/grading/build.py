@@ -18,10 +18,12 @@ import os
 import re
 import tempfile
 from pathlib import Path
+from typing import Any
 
 import nbformat
 
 from masslib.grading import notebook
+from masslib.grading.notebook import StrPath
 
 # Built by concatenation so that this module's own text never contains a
 # marker (the bundle check looks for them).
@@ -58,7 +60,7 @@ def solution_regions(source: str) -> list:
     return out
 
 
-def student_notebook(nb):
+def student_notebook(nb: Any) -> Any:
     """Student version of an instructor notebook (a new NotebookNode)."""
     new = copy.deepcopy(nb)
     for cell in new.cells:
@@ -69,7 +71,7 @@ def student_notebook(nb):
     return new
 
 
-def student_text(path) -> str:
+def student_text(path: StrPath) -> str:
     """The student notebook for ``solutions/<path>`` as the exact file text."""
     return nbformat.writes(student_notebook(notebook.read(path))) + "\n"
 
@@ -81,12 +83,12 @@ def _atomic_write(path: Path, text: str):
     os.replace(tmp, path)
 
 
-def solution_notebooks(solutions_dir) -> list:
+def solution_notebooks(solutions_dir: StrPath) -> list[Path]:
     """The instructor notebooks ``exNN_*.ipynb``, sorted."""
     return sorted(Path(solutions_dir).glob("ex[0-9][0-9]_*.ipynb"))
 
 
-def build(solutions_dir, exercises_dir, *, check_only: bool = False) -> list:
+def build(solutions_dir: StrPath, exercises_dir: StrPath, *, check_only: bool = False) -> list:
     """Regenerate (or, with ``check_only``, just compare) every student notebook.
 
     Returns

@@ -15,13 +15,13 @@ a fixed timestamp.
 from __future__ import annotations
 
 import ast
-
 import os
 import tempfile
 import zipfile
 from pathlib import Path
 
 from masslib.grading import build, notebook
+from masslib.grading.notebook import StrPath
 from masslib.grading.runner import ROOT
 
 INCLUDE_DIRS = ("course", "exercises", "masslib")
@@ -31,7 +31,7 @@ SKIP_SUFFIXES = (".pyc", ".pyo", ".nbi", ".nbc")
 FIXED_TIME = (1980, 1, 1, 0, 0, 0)
 
 
-def bundle_files(root=ROOT) -> list:
+def bundle_files(root: StrPath = ROOT) -> list:
     """Sorted relative paths (posix) that go into the student zip."""
     root = Path(root)
     out = [f for f in INCLUDE_FILES if (root / f).is_file()]
@@ -46,7 +46,7 @@ def bundle_files(root=ROOT) -> list:
     return sorted(out)
 
 
-def secrets(solutions_dir=None) -> list:
+def secrets(solutions_dir: StrPath | None = None) -> list:
     """Strings that must never reach a trainee: solution regions and hidden-test lines."""
     solutions_dir = Path(solutions_dir or ROOT / "solutions")
     found = []
@@ -85,7 +85,7 @@ def _hidden_statements(source: str) -> list:
     return out
 
 
-def find_leaks(files: dict, solutions_dir=None) -> list:
+def find_leaks(files: dict, solutions_dir: StrPath | None = None) -> list:
     """``[(name, secret)]`` for every secret found in ``files`` (name → bytes)."""
     leaks = []
     needles = secrets(solutions_dir)
@@ -101,7 +101,7 @@ def find_leaks(files: dict, solutions_dir=None) -> list:
     return leaks
 
 
-def write_bundle(out, root=ROOT) -> list:
+def write_bundle(out: StrPath, root: StrPath = ROOT) -> list:
     """Write the student zip atomically; return the names in it. Raises on a leak."""
     root = Path(root)
     names = bundle_files(root)

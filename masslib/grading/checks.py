@@ -8,11 +8,13 @@ wrong type/form.  It never prints the expected value.  It needs nothing but
 
 from __future__ import annotations
 
+from typing import Any
+
 from masslib.grading import keys
 from masslib.grading.spec import Verdict, judge
 
 
-def evaluate(part_id: str, answer) -> Verdict:
+def evaluate(part_id: str, answer: Any) -> Verdict:
     """Judge ``answer`` for the check id ``part_id`` and return the :class:`Verdict`.
 
     ``part_id`` is a part id such as ``"ex05a"``; an exercise id (``"ex12"``)
@@ -38,7 +40,7 @@ def evaluate(part_id: str, answer) -> Verdict:
     return judge(part, ex.data, answer)
 
 
-def check(part_id: str, answer) -> None:
+def check(part_id: str, answer: Any) -> None:
     """Print immediate feedback on ``answer`` for the check id ``part_id``.
 
     Parameters

@@ -31,6 +31,7 @@ import re
 import signal
 import sys
 import traceback
+from typing import Any
 
 PRELOAD = (
     "masslib",
@@ -77,7 +78,7 @@ def _no_network(*_a, **_k):
     raise PermissionError("network access is disabled while grading")
 
 
-def block_network():
+def block_network() -> None:
     """Replace the socket entry points with functions that raise PermissionError."""
     import _socket
     import socket
@@ -154,7 +155,7 @@ def _cell_line(tb, filename):
     return line
 
 
-def describe_error(exc, n, filename, limit_s, mem_mb):
+def describe_error(exc: BaseException, n: int, filename: str, limit_s: float, mem_mb: int) -> str:
     """A short, deterministic reason for an error raised by cell number n."""
     where = f"cell {n}"
     if isinstance(exc, SyntaxError) and getattr(exc, "filename", None) == filename:
@@ -194,7 +195,7 @@ class Session:
     with the kernel engine, inside the Jupyter kernel through injected cells.
     """
 
-    def __init__(self, job, chan, ns):
+    def __init__(self, job: dict, chan: Any, ns: dict) -> None:
         self.job, self.chan, self.ns = job, chan, ns
         self.limit_s = float(job["cell_timeout"])
         self.mem_mb = int(job["mem_mb"])
@@ -216,17 +217,17 @@ class Session:
         self.genuine_check = grading.check
         self.snap = _snapshot()
         signal.signal(signal.SIGALRM, _on_alarm)
-        self.last = {}
+        self.last: dict[int, list[str]] = {}
         for ex_id, spec in job["exercises"].items():
             self.last.setdefault(spec.get("last", -1), []).append(ex_id)
 
-    def finish(self, ex_id):
+    def finish(self, ex_id: str) -> None:
         """Send the answers, probe results and tampering found for one exercise."""
         from masslib.grading.spec import to_plain
 
         ns, spec = self.ns, self.job["exercises"][ex_id]
         answers = {v: to_plain(ns[v]) for v in spec["vars"] if v in ns}
-        probes = {}
+        probes: dict[str, dict[str, Any]] = {}
         for fname, calls in spec.get("probes", {}).items():
             f = ns.get(fname)
             if not callable(f):
@@ -253,13 +254,13 @@ class Session:
             tamper=_tampered(self.snap, ns, self.genuine_check),
         )
 
-    def done(self):
+    def done(self) -> None:
         for ex_id in self.last.get(-1, []):
             self.finish(ex_id)
         self.chan.send(type="done", tamper=_tampered(self.snap, self.ns, self.genuine_check))
 
 
-def run(job, chan):
+def run(job: dict, chan: Any) -> None:
     """The default engine: exec each code cell in one namespace, in this process."""
     ns = {"__name__": "__main__", "__builtins__": builtins}
     session = Session(job, chan, ns)
@@ -279,7 +280,7 @@ def run(job, chan):
     session.done()
 
 
-def main():
+def main() -> None:
     proto_fd = os.dup(1)
     devnull = os.open(os.devnull, os.O_RDWR)
     os.dup2(devnull, 1)

@@ -12,9 +12,21 @@ from __future__ import annotations
 import os
 import tempfile
 from pathlib import Path
+from typing import Protocol
 
 
-def atomic_write(path, text: str):
+class GradebookLike(Protocol):
+    """What the feedback needs of a :class:`~masslib.grading.grader.Gradebook`.
+
+    (A protocol rather than an import: the grader imports this module.)
+    """
+
+    exercises: list
+    points: dict
+    details: dict
+
+
+def atomic_write(path: str | os.PathLike[str], text: str) -> None:
     """Write text to path through a temporary file and os.replace."""
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
@@ -24,7 +36,7 @@ def atomic_write(path, text: str):
     os.replace(tmp, path)
 
 
-def student_text(book, student: str) -> str:
+def student_text(book: GradebookLike, student: str) -> str:
     """The feedback text of one student for a :class:`~masslib.grading.grader.Gradebook`."""
     total = sum(book.points.get((student, r.id), 0) for r in book.exercises)
     most = sum(r.max_points for r in book.exercises)

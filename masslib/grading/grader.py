@@ -38,10 +38,13 @@ import sys
 import tempfile
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, field
+from functools import partial
 from pathlib import Path
+from typing import Iterable
 
 from masslib.grading import feedback, keys, notebook
 from masslib.grading.hidden import ANSWERS_ENV, RESULTS_ENV
+from masslib.grading.notebook import StrPath
 from masslib.grading.runner import ROOT, run_job
 
 DEFAULT_SOLUTIONS = ROOT / "solutions"
@@ -91,7 +94,7 @@ def _parse_tests(path: Path):
     return tests, probes, extra
 
 
-def load_references(solutions_dir=DEFAULT_SOLUTIONS) -> dict:
+def load_references(solutions_dir: StrPath = DEFAULT_SOLUTIONS) -> dict[str, Reference]:
     """``{exercise id: Reference}`` for every instructor notebook that has hidden tests."""
     solutions_dir = Path(solutions_dir)
     refs = {}
@@ -116,7 +119,7 @@ def load_references(solutions_dir=DEFAULT_SOLUTIONS) -> dict:
     return refs
 
 
-def fingerprint(dirs) -> tuple:
+def fingerprint(dirs: Iterable[StrPath]) -> tuple:
     """(path, size, mtime) of every file under ``dirs``: detects a submission writing to them."""
     out = []
     for d in dirs:
@@ -131,7 +134,7 @@ def _safe(name: str) -> str:
     return re.sub(r"[^A-Za-z0-9._-]", "_", name).strip("._") or "student"
 
 
-def discover(submissions_dir) -> list:
+def discover(submissions_dir: StrPath) -> list[tuple[str, Path]]:
     """``[(student, path)]`` for every submitted notebook, sorted (see module docstring)."""
     root = Path(submissions_dir)
     found = []
@@ -173,14 +176,15 @@ def inspect(student: str, path: Path, refs: dict) -> Notebook:
             path,
             exs,
             unreadable=(
-                f"unreadable notebook: {path.name} is not valid notebook JSON ({type(exc).__name__})"
+                f"unreadable notebook: {path.name} is not valid notebook JSON "
+                f"({type(exc).__name__})"
             ),
         )
     exs = [e for e in notebook.exercises_in(nb) if e in refs]
     if not exs:
         exs = [e for e in _EX_RE.findall(path.name) if e in refs][:1]
     book = Notebook(student, path, exs)
-    by_id = {}
+    by_id: dict = {}
     for cell in nb.cells:
         by_id.setdefault(notebook.grade_id(cell), cell)
     for ex_id in exs:
@@ -234,7 +238,7 @@ def _records(book: Notebook, run, refs: dict) -> dict:
     errors = {}
     started = None
     answers = {}
-    late_tamper = []
+    late_tamper: list = []
     for msg in run.messages if run else []:
         if msg["type"] == "start":
             started = msg["i"]
@@ -372,14 +376,14 @@ DEFAULT_MEM_MB = {"exec": 1024, "kernel": 2048}
 
 
 def grade(
-    submissions_dir,
+    submissions_dir: StrPath,
     *,
-    solutions_dir=DEFAULT_SOLUTIONS,
+    solutions_dir: StrPath = DEFAULT_SOLUTIONS,
     timeout_s: float = 60.0,
     cell_timeout_s: float = 10.0,
     mem_mb: int | None = None,
     workers: int = 2,
-    guard_dirs=None,
+    guard_dirs: Iterable[StrPath] | None = None,
     engine: str = "exec",
 ) -> Gradebook:
     """Grade every notebook in ``submissions_dir``; see the module docstring.
@@ -397,15 +401,29 @@ def grade(
     mem_mb = DEFAULT_MEM_MB[engine] if mem_mb is None else int(mem_mb)
     refs = load_references(solutions_dir)
     books = [inspect(s, p, refs) for s, p in discover(submissions_dir)]
-
     guarded = [ROOT / "masslib", Path(solutions_dir)] if guard_dirs is None else list(guard_dirs)
+    job = partial(_job, refs=refs, cell_timeout=cell_timeout_s, engine=engine)
+    runs = _run_guarded(books, job, guarded, timeout_s=timeout_s, mem_mb=mem_mb, workers=workers)
+    records, notes = _collect_records(books, runs, refs)
+    results = _run_hidden([records[k] for k in sorted(records)], refs)
+    by_key: dict[tuple[str, str], list[dict]] = {}
+    for row in results:
+        by_key.setdefault((row["student"], row["exercise"]), []).append(row)
+    students = sorted({b.student for b in books})
+    points, details = _score(students, refs, records, by_key, notes)
+    wall = {str(b.path): (r.wall_s if r else 0.0) for b, r in zip(books, runs)}
+    return Gradebook(list(refs.values()), students, points, details, wall)
+
+
+def _run_guarded(books, job, guarded, *, timeout_s, mem_mb, workers) -> list:
+    """Run each gradable notebook in its child; stop if the guarded dirs changed."""
     before = fingerprint(guarded)
-    suspects = []
+    suspects: list[tuple[str, str]] = []
 
     def execute(book):
         if book.unreadable or not book.exercises or all(e in book.problems for e in book.exercises):
             return None
-        run = run_job(_job(book, refs, cell_timeout_s, engine), timeout_s=timeout_s, mem_mb=mem_mb)
+        run = run_job(job(book), timeout_s=timeout_s, mem_mb=mem_mb)
         if not suspects:
             now = fingerprint(guarded)
             if now != before:
@@ -422,8 +440,13 @@ def grade(
             f"{suspects[0][0]} (or the notebook running beside it). Restore the files "
             "(git status) and grade again."
         )
+    return runs
 
-    records, notes = {}, {}
+
+def _collect_records(books, runs, refs) -> tuple[dict, dict]:
+    """One submission record per (student, exercise): the first notebook holding it wins."""
+    records: dict[tuple[str, str], dict] = {}
+    notes: dict[tuple[str, str], list[str]] = {}
     for book, run in zip(books, runs):
         for ex_id, rec in _records(book, run, refs).items():
             key = (book.student, ex_id)
@@ -433,12 +456,11 @@ def grade(
                 )
                 continue
             records[key] = rec
-    results = _run_hidden([records[k] for k in sorted(records)], refs)
-    by_key = {}
-    for row in results:
-        by_key.setdefault((row["student"], row["exercise"]), []).append(row)
+    return records, notes
 
-    students = sorted({b.student for b in books})
+
+def _score(students, refs, records, by_key, notes) -> tuple[dict, dict]:
+    """Points and per-test details for every student and exercise."""
     points, details = {}, {}
     for s in students:
         for ex_id, ref in refs.items():
@@ -459,13 +481,12 @@ def grade(
                 "tests": tests,
                 "notes": notes.get((s, ex_id), []),
             }
-    wall = {str(b.path): (r.wall_s if r else 0.0) for b, r in zip(books, runs)}
-    return Gradebook(list(refs.values()), students, points, details, wall)
+    return points, details
 
 
 def problem_summary(book: Gradebook) -> list:
     """One line per kind of problem that zeroed an exercise (timeouts, edits, …), with counts."""
-    counts = {}
+    counts: dict[str, int] = {}
     for det in book.details.values():
         rec = det["record"]
         if rec and rec.get("fatal"):
@@ -474,7 +495,7 @@ def problem_summary(book: Gradebook) -> list:
     return [f"{n} exercise submission(s) zeroed by {kind}" for kind, n in sorted(counts.items())]
 
 
-def write(book: Gradebook, out_csv, feedback_dir=None) -> Path:
+def write(book: Gradebook, out_csv: StrPath, feedback_dir: StrPath | None = None) -> Path:
     """Write the gradebook CSV and the feedback files (atomically); return the feedback dir."""
     out_csv = Path(out_csv)
     feedback_dir = Path(feedback_dir) if feedback_dir else out_csv.parent / "feedback"

@@ -28,11 +28,14 @@ from __future__ import annotations
 import json
 import math
 import os
+from typing import Any, Callable, Generator, TypeVar
 
 import pytest
 
 from masslib.grading import keys
 from masslib.grading.spec import _as_float, judge
+
+F = TypeVar("F", bound=Callable[..., Any])
 
 ANSWERS_ENV = "MASSLIB_GRADING_ANSWERS"
 RESULTS_ENV = "MASSLIB_GRADING_RESULTS"
@@ -42,7 +45,7 @@ class CheckFailed(AssertionError):
     """A hidden check failed; its message is shown to the trainee."""
 
 
-def points(n):
+def points(n: int) -> Callable[[F], F]:
     """Decorator: the test is worth ``n`` points."""
 
     def mark(fn):
@@ -66,7 +69,7 @@ class Submission:
     def __repr__(self):
         return f"Submission({self.student!r}, {self.exercise!r})"
 
-    def answer(self, var: str):
+    def answer(self, var: str) -> Any:
         """The plain value of notebook variable ``var``, or CheckFailed if missing."""
         if var not in self.answers:
             raise CheckFailed(self.missing.get(var, f"missing answer: `{var}` is not defined"))
@@ -82,7 +85,7 @@ class Submission:
         return res["calls"]
 
 
-def expect_part(submission: Submission, part_id: str):
+def expect_part(submission: Submission, part_id: str) -> None:
     """Judge one part of the exercise key; raise CheckFailed with the hint if wrong."""
     ex, part = keys.find_part(part_id)
     verdict = judge(part, ex.data, submission.answer(part.var), plain=True)
@@ -91,8 +94,14 @@ def expect_part(submission: Submission, part_id: str):
 
 
 def expect_probe(
-    submission: Submission, name: str, expected: list, *, rel_tol=0.0, abs_tol=0.0, what=""
-):
+    submission: Submission,
+    name: str,
+    expected: list,
+    *,
+    rel_tol: float = 0.0,
+    abs_tol: float = 0.0,
+    what: str = "",
+) -> None:
     """Compare the hidden calls of ``name`` with expected numbers, without revealing them.
 
     Each expected item is a number or a sequence of numbers (compared element-wise).
@@ -140,7 +149,7 @@ def _submissions(config):
     return config._mass_subs
 
 
-def pytest_generate_tests(metafunc):
+def pytest_generate_tests(metafunc: Any) -> None:
     if "submission" not in metafunc.fixturenames:
         return
     ex_id = getattr(metafunc.module, "EXERCISE", None)
@@ -148,7 +157,7 @@ def pytest_generate_tests(metafunc):
     metafunc.parametrize("submission", subs, ids=[s.student for s in subs])
 
 
-def pytest_runtest_setup(item):
+def pytest_runtest_setup(item: Any) -> None:
     sub = getattr(item, "callspec", None) and item.callspec.params.get("submission")
     if sub is not None and sub.fatal:
         raise CheckFailed(sub.fatal)
@@ -164,7 +173,7 @@ def _reason(excinfo) -> str:
 
 
 @pytest.hookimpl(hookwrapper=True)
-def pytest_runtest_makereport(item, call):
+def pytest_runtest_makereport(item: Any, call: Any) -> Generator[None, Any, None]:
     outcome = yield
     rep = outcome.get_result()
     sub = getattr(item, "callspec", None) and item.callspec.params.get("submission")
@@ -185,7 +194,7 @@ def pytest_runtest_makereport(item, call):
         )
 
 
-def pytest_sessionfinish(session, exitstatus):
+def pytest_sessionfinish(session: Any, exitstatus: int) -> None:
     path = os.environ.get(RESULTS_ENV)
     if path and hasattr(session.config, "_mass_results"):
         res = sorted(

@@ -22,6 +22,7 @@ import json
 import os
 import re
 import signal
+from typing import Any
 
 import nbformat
 
@@ -39,10 +40,10 @@ INJECTED_TIMEOUT_S = 120.0
 class FileChannel:
     """Inside the kernel: append each message as a JSON line to a file."""
 
-    def __init__(self, path):
+    def __init__(self, path: str) -> None:
         self.path = path
 
-    def send(self, **msg):
+    def send(self, **msg: Any) -> None:
         with open(self.path, "a", encoding="utf-8") as fh:
             fh.write(json.dumps(msg, sort_keys=True) + "\n")
 
@@ -82,7 +83,7 @@ def describe_output_error(out: dict, n: int, limit_s: float, mem_mb: int) -> str
     return f"exception: {at} raised {ename}: {evalue}"
 
 
-def run_in_kernel(job: dict, chan) -> None:
+def run_in_kernel(job: dict, chan: Any) -> None:
     """Execute the job's cells in a fresh python3 kernel; forward the messages to ``chan``."""
     from nbclient import NotebookClient
     from nbclient.exceptions import DeadKernelError
@@ -95,7 +96,7 @@ def run_in_kernel(job: dict, chan) -> None:
     with open(jobfile, "w", encoding="utf-8") as fh:
         json.dump(job, fh)
     limit_s, mem_mb = float(job["cell_timeout"]), int(job["mem_mb"])
-    last = {}
+    last: dict[int, list[str]] = {}
     for ex_id, spec in sorted(job["exercises"].items()):
         last.setdefault(spec.get("last", -1), []).append(ex_id)
 

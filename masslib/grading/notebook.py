@@ -22,28 +22,33 @@ a school running nbgrader can use ``solutions/`` as its source notebooks.
 from __future__ import annotations
 
 import hashlib
+import os
 import re
+from typing import Any, Union
 
 import nbformat
+
+#: A file or directory path, as the public functions accept it.
+StrPath = Union[str, "os.PathLike[str]"]
 
 LOCKED_ROLES = ("task", "given", "check")
 ROLES = LOCKED_ROLES + ("solution",)
 _MAGIC = re.compile(r"^(\s*)([%!].*)$")
 
 
-def read(path):
+def read(path: str | os.PathLike[str]) -> Any:
     """Read a notebook as nbformat v4 (no validation errors raised)."""
     with open(path, encoding="utf-8") as fh:
         return nbformat.read(fh, as_version=4)
 
 
-def info(cell) -> dict:
+def info(cell: Any) -> dict:
     """The cell's ``masslib`` metadata (empty dict for a foreign cell)."""
     meta = cell.get("metadata", {}).get("masslib", {})
     return meta if isinstance(meta, dict) else {}
 
 
-def grade_id(cell) -> str:
+def grade_id(cell: Any) -> str:
     """Identity of a cell: its ``grade_id`` or else its nbformat cell id."""
     return str(info(cell).get("grade_id") or cell.get("id") or "")
 
@@ -59,12 +64,12 @@ def source_hash(source: str) -> str:
     return hashlib.sha256(normalized(source).encode("utf-8")).hexdigest()[:16]
 
 
-def exercises_in(nb) -> list:
+def exercises_in(nb: Any) -> list:
     """Sorted exercise ids that have at least one cell in the notebook."""
     return sorted({info(c)["exercise"] for c in nb.cells if info(c).get("exercise")})
 
 
-def locked_cells(nb, exercise_id: str) -> dict:
+def locked_cells(nb: Any, exercise_id: str) -> dict:
     """``{grade_id: source_hash}`` of the locked cells of one exercise."""
     return {
         grade_id(c): source_hash(c.source)
@@ -73,7 +78,7 @@ def locked_cells(nb, exercise_id: str) -> dict:
     }
 
 
-def solution_cells(nb, exercise_id: str) -> list:
+def solution_cells(nb: Any, exercise_id: str) -> list:
     """grade_ids of one exercise's solution cells, in notebook order."""
     return [
         grade_id(c)

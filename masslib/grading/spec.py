@@ -171,7 +171,7 @@ class Verdict:
 # crosses the process boundary is plain JSON).
 
 
-def to_plain(value, _depth=0):
+def to_plain(value: Any, _depth: int = 0) -> Any:
     """Turn an answer into JSON-able data: float, list, str, bool, None or a type tag.
 
     numpy scalars and arrays become floats and lists; anything else becomes
@@ -260,58 +260,78 @@ def _choice_key(v):
     return str(v).strip().lower()
 
 
-def type_problem(plain, part: Part):
+def type_problem(plain: Any, part: Part) -> str | None:
     """A message if the answer has the wrong type or shape, else None."""
     unit = f" in {part.unit}" if part.unit else ""
-    if part.kind == "number":
-        x = _as_float(plain)
+    checks = {
+        "number": _number_problem,
+        "vector": _vector_problem,
+        "integer": _integer_problem,
+        "choice": _choice_problem,
+    }
+    if part.kind not in checks:
+        raise AssertionError(part.kind)
+    return checks[part.kind](plain, part, unit)
+
+
+def _number_problem(plain, part: Part, unit: str) -> str | None:
+    x = _as_float(plain)
+    if x is None:
+        if isinstance(plain, list) and len(plain) == 1 and _as_float(plain[0]) is not None:
+            return f"give a single number{unit}, not a list holding one number"
+        if isinstance(plain, str):
+            return (
+                f"give a number{unit}, not the text {plain[:20]!r}: write the value "
+                "without quotes or unit letters (units are implied by the question)"
+            )
+        return f"give a single number{unit}; got a {_type_name(plain)}"
+    if not math.isfinite(x):
+        return f"the answer is not a finite number ({x}); check for a division by zero"
+    return None
+
+
+def _vector_problem(plain, part: Part, unit: str) -> str | None:
+    if not isinstance(plain, list):
+        return f"give {part.length} numbers{unit} as a tuple or list; got a {_type_name(plain)}"
+    if len(plain) != part.length:
+        return f"give exactly {part.length} numbers{unit}; got {len(plain)}"
+    for v in plain:
+        x = _as_float(v)
         if x is None:
-            if isinstance(plain, list) and len(plain) == 1 and _as_float(plain[0]) is not None:
-                return f"give a single number{unit}, not a list holding one number"
-            if isinstance(plain, str):
-                return (
-                    f"give a number{unit}, not the text {plain[:20]!r}: write the value "
-                    "without quotes or unit letters (units are implied by the question)"
-                )
-            return f"give a single number{unit}; got a {_type_name(plain)}"
+            return f"every element must be a number{unit}; got a {_type_name(v)}"
         if not math.isfinite(x):
-            return f"the answer is not a finite number ({x}); check for a division by zero"
-        return None
-    if part.kind == "vector":
-        if not isinstance(plain, list):
-            return f"give {part.length} numbers{unit} as a tuple or list; got a {_type_name(plain)}"
-        if len(plain) != part.length:
-            return f"give exactly {part.length} numbers{unit}; got {len(plain)}"
-        for v in plain:
-            x = _as_float(v)
-            if x is None:
-                return f"every element must be a number{unit}; got a {_type_name(v)}"
-            if not math.isfinite(x):
-                return "an element is not a finite number; check for a division by zero"
-        return None
-    if part.kind == "integer":
-        x = _as_float(plain)
-        if x is None or not math.isfinite(x) or x != int(x):
-            return f"give a whole number (an int); got a {_type_name(plain)}"
-        return None
-    if part.kind == "choice":
-        if (
-            isinstance(plain, str)
-            or (isinstance(plain, dict) and "__set__" in plain)
-            or (isinstance(plain, list) and all(isinstance(s, str) for s in plain))
-        ):
-            key = _choice_key(plain)
-            allowed = {c.lower() for c in part.choices}
-            keys = key if isinstance(key, frozenset) else {key}
-            bad = sorted(k for k in keys if k not in allowed)
-            if allowed and bad:
-                return f"{bad[0]!r} is not one of the allowed choices: {', '.join(part.choices)}"
-            return None
-        return f"give your choice as text (one of: {', '.join(part.choices)}); got a {_type_name(plain)}"
-    raise AssertionError(part.kind)
+            return "an element is not a finite number; check for a division by zero"
+    return None
 
 
-def judge(part: Part, data: dict, answer, *, plain: bool = False) -> Verdict:
+def _integer_problem(plain, part: Part, unit: str) -> str | None:
+    x = _as_float(plain)
+    if x is None or not math.isfinite(x) or x != int(x):
+        return f"give a whole number (an int); got a {_type_name(plain)}"
+    return None
+
+
+def _choice_problem(plain, part: Part, unit: str) -> str | None:
+    is_text = (
+        isinstance(plain, str)
+        or (isinstance(plain, dict) and "__set__" in plain)
+        or (isinstance(plain, list) and all(isinstance(s, str) for s in plain))
+    )
+    if not is_text:
+        return (
+            f"give your choice as text (one of: {', '.join(part.choices)}); "
+            f"got a {_type_name(plain)}"
+        )
+    key = _choice_key(plain)
+    allowed = {c.lower() for c in part.choices}
+    keys = key if isinstance(key, frozenset) else {key}
+    bad = sorted(k for k in keys if k not in allowed)
+    if allowed and bad:
+        return f"{bad[0]!r} is not one of the allowed choices: {', '.join(part.choices)}"
+    return None
+
+
+def judge(part: Part, data: dict, answer: Any, *, plain: bool = False) -> Verdict:
     """Judge one answer against the part's accepted values, tolerance and hints.
 
     Parameters

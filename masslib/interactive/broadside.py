@@ -14,6 +14,7 @@ also used by the lesson's static figures.
 from __future__ import annotations
 
 import math
+from typing import TYPE_CHECKING, Any
 
 import ipywidgets as widgets
 import numpy as np
@@ -21,6 +22,15 @@ import numpy as np
 from masslib.cases import broadside
 from masslib.cases.broadside import FORD_FINAL_TRACTIVE_EFFORT, REPORT
 from masslib.interactive.panel import Panel
+
+if TYPE_CHECKING:
+    from matplotlib.axes import Axes
+
+    from masslib.cases.broadside import BroadsideCase
+    from masslib.physics.impact import ImpactResult
+    from masslib.physics.trajectory import Trajectory
+    from masslib.physics.vehicle import Vehicle
+from masslib.units import IN_PER_FT
 
 #: Colours of vehicle 1 (Chevrolet) and vehicle 2 (Ford) in every figure.
 COLORS = ("tab:blue", "tab:red")
@@ -31,14 +41,16 @@ XLIM_FT = (-75.0, 75.0)
 YLIM_FT = (-30.0, 200.0)
 
 
-def plot_vehicle(ax, vehicle, x_ft, y_ft, heading_deg, **style):
+def plot_vehicle(
+    ax: Axes, vehicle: Vehicle, x_ft: float, y_ft: float, heading_deg: float, **style: Any
+) -> Any:
     """Draw a vehicle's body outline (Vehicle.outline_ft) and its c.g."""
     pts = vehicle.outline_ft(x_ft, y_ft, heading_deg)
     closed = np.vstack([pts, pts[:1]])
     line = ax.plot(closed[:, 0], closed[:, 1], **style)[0]
     # a short stroke from the c.g. to the front bumper marks the heading
     th = math.radians(heading_deg)
-    f = vehicle.front_bumper_in / 12.0
+    f = vehicle.front_bumper_in / IN_PER_FT
     ax.plot(
         [x_ft, x_ft + f * math.cos(th)],
         [y_ft, y_ft + f * math.sin(th)],
@@ -50,7 +62,14 @@ def plot_vehicle(ax, vehicle, x_ft, y_ft, heading_deg, **style):
     return line
 
 
-def plot_scene(ax, case=None, *, rest=True, separation=True, legend=True):
+def plot_scene(
+    ax: Axes,
+    case: BroadsideCase | None = None,
+    *,
+    rest: bool = True,
+    separation: bool = True,
+    legend: bool = True,
+) -> Axes:
     """The reconstructed broadside scene: roads, grass edge, separation and rest positions.
 
     Every element is reconstructed from the report's numbers (see
@@ -110,12 +129,12 @@ def plot_scene(ax, case=None, *, rest=True, separation=True, legend=True):
     return ax
 
 
-def outside_legend(ax):
+def outside_legend(ax: Axes) -> None:
     """Legend to the right of the axes, so it never hides a path."""
     ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.02, 1.0), borderaxespad=0.0)
 
 
-def plot_run(ax, traj, i, **style):
+def plot_run(ax: Axes, traj: Trajectory, i: int, **style: Any) -> None:
     """A TRAJECT path with the vehicle outline where the run ended."""
     style.setdefault("color", COLORS[i])
     ax.plot(traj.x_ft, traj.y_ft, **style)
@@ -132,14 +151,19 @@ def plot_run(ax, traj, i, **style):
     )
 
 
-def rest_miss_ft(case, traj, i):
+def rest_miss_ft(case: BroadsideCase, traj: Trajectory, i: int) -> float:
     """Distance from a run's end point to the scene's rest position of vehicle i, ft."""
     x, y = traj.rest_position_ft
     rx, ry = case.scene.rest_ft[i]
     return math.hypot(x - rx, y - ry)
 
 
-def run_pair(case, speeds_mph, yaw_rates_deg_s, ford_rear_locked):
+def run_pair(
+    case: BroadsideCase,
+    speeds_mph: tuple[float, float],
+    yaw_rates_deg_s: tuple[float, float],
+    ford_rear_locked: bool,
+) -> tuple[Trajectory, Trajectory, ImpactResult]:
     """Both post-crash runs and the CRASH result for one set of separation inputs."""
     te = FORD_FINAL_TRACTIVE_EFFORT if ford_rear_locked else FORD_FREE
     t1 = case.simulate(0, speed_mph=speeds_mph[0], yaw_rate_deg_s=yaw_rates_deg_s[0])
@@ -153,7 +177,7 @@ def run_pair(case, speeds_mph, yaw_rates_deg_s, ford_rear_locked):
 class BroadsidePanel(Panel):
     """The broadside panel; ``last`` holds (traj_chevrolet, traj_ford, ImpactResult)."""
 
-    def __init__(self, case, controls):
+    def __init__(self, case: BroadsideCase, controls: dict) -> None:
         self.case = case
         self.last = None
         super().__init__(controls, self._draw_case, figsize=(8.5, 6.5))
@@ -186,7 +210,12 @@ class BroadsidePanel(Panel):
 
 
 def build_broadside_panel(
-    *, v1_mph=44.0, w1_deg_s=-10.0, v2_mph=42.3, w2_deg_s=25.0, ford_rear_locked=False
+    *,
+    v1_mph: float = 44.0,
+    w1_deg_s: float = -10.0,
+    v2_mph: float = 42.3,
+    w2_deg_s: float = 25.0,
+    ford_rear_locked: bool = False,
 ) -> BroadsidePanel:
     """Sliders for both separation speeds/yaw rates and the Ford's rear wheels.
 

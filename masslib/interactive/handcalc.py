@@ -19,10 +19,15 @@ this module only draws.
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import ipywidgets as widgets
 import numpy as np
 
 from masslib.interactive.panel import Panel
+
+if TYPE_CHECKING:
+    from masslib.physics.vehicle import Vehicle
 from masslib.physics import handcalc, trajectory
 from masslib.units import SKID_CONSTANT_EXACT, SKID_CONSTANT_REPORT
 
@@ -33,7 +38,7 @@ REFERENCE_DRAG = (
 )
 
 
-def skid_readout(distance_ft, drag_factor, constant):
+def skid_readout(distance_ft: float, drag_factor: float, constant: float) -> str:
     """The read-out line of the panel: the speed with the chosen constant and the other, mph."""
     other = SKID_CONSTANT_REPORT if constant != SKID_CONSTANT_REPORT else SKID_CONSTANT_EXACT
     s = handcalc.skid_speed_mph(distance_ft, drag_factor, constant=constant)
@@ -97,7 +102,9 @@ def _draw(fig, distance_ft, drag_factor, constant):
     return skid_readout(distance_ft, drag_factor, constant)
 
 
-def build_skid_panel(distance_ft=86.4, drag_factor=0.75, constant=SKID_CONSTANT_EXACT) -> Panel:
+def build_skid_panel(
+    distance_ft: float = 86.4, drag_factor: float = 0.75, constant: float = SKID_CONSTANT_EXACT
+) -> Panel:
     """Sliders for skid length and drag factor, a constant selector, two charts.
 
     Parameters
@@ -175,13 +182,16 @@ def _draw_stopping(fig, vehicle, mu, readout_speed_mph):
     ax.legend(fontsize=8, loc="upper left")
     fig.tight_layout()
     d = dist[int(np.argmin(np.abs(speeds - readout_speed_mph)))]
+    by_hand = handcalc.stopping_distance_ft(readout_speed_mph, mu)
     return (
         f"At {readout_speed_mph:.0f} mph the car needs <b>{d:.0f} ft</b> to stop with "
-        f"μ = {mu:.2f} (hand formula: {handcalc.stopping_distance_ft(readout_speed_mph, mu):.0f} ft)."
+        f"μ = {mu:.2f} (hand formula: {by_hand:.0f} ft)."
     )
 
 
-def build_stopping_panel(vehicle, *, mu=0.75, readout_speed_mph=50.0) -> Panel:
+def build_stopping_panel(
+    vehicle: Vehicle, *, mu: float = 0.75, readout_speed_mph: float = 50.0
+) -> Panel:
     """A μ slider and the stopping distance of a locked-wheel stop against speed (lesson 0).
 
     Each redraw runs :func:`masslib.physics.trajectory.simulate` with all four wheels

@@ -15,12 +15,16 @@ from __future__ import annotations
 
 import html
 import math
+from typing import TYPE_CHECKING
 
 import ipywidgets as widgets
 import numpy as np
 
 from masslib.cases import broadside
 from masslib.interactive.panel import Panel
+
+if TYPE_CHECKING:
+    from matplotlib.axes import Axes
 from masslib.physics import classification as C
 from masslib.units import RAD_PER_DEG, mph_to_in_s
 from masslib.validate import InputError
@@ -89,7 +93,7 @@ PRESETS = {
 }
 
 
-def momentum_vectors(values) -> dict:
+def momentum_vectors(values: dict[str, float]) -> dict:
     """Linear momenta and impulse of a solved impact, lbf·s, as 2-vectors.
 
     ``values`` holds m1, m2 (lbf·s²/in), V1_pre, V2_pre (mph), theta1_pre,
@@ -129,7 +133,9 @@ def _arrow(ax, start, vec, color, label, **kw):
     ax.plot([], [], color=color, ls=kw.get("ls", "-"), lw=kw.get("lw", 1.8), label=label)
 
 
-def plot_momentum_triangle(ax, values, *, title="Impulse vector diagram (momentum triangle)"):
+def plot_momentum_triangle(
+    ax: Axes, values: dict[str, float], *, title: str = "Impulse vector diagram (momentum triangle)"
+) -> dict:
     """Draw the momenta before/after impact and the impulse, lbf·s.
 
     Before: m₁V₁o then m₂V₂o tip to tail; after: m₁V₁τ then m₂V₂τ.  Both
@@ -180,7 +186,7 @@ def _plot_incidence(ax, unknown, angular):
 class ClassificationPanel(Panel):
     """The classification table; ``result`` is the last Solution, or the error text."""
 
-    def __init__(self, controls, values, preset):
+    def __init__(self, controls: dict, values: dict[str, float], preset: str | None) -> None:
         self.result = None
         self.status = None
         self.defaults = values
@@ -219,10 +225,10 @@ class ClassificationPanel(Panel):
             ),
         )
 
-    def apply_preset(self, name):
+    def apply_preset(self, name: str) -> None:
         """Set the marks (and any value overrides) of a preset, redraw once."""
         unknown, angular, override = PRESETS[name]
-        vals = {"angular": angular}
+        vals: dict[str, object] = {"angular": angular}
         for n in C.VARIABLES:
             vals[f"{n}_mark"] = "unknown" if n in unknown else "known"
             vals[f"{n}_value"] = override.get(n, self.defaults[n])
@@ -291,7 +297,9 @@ class ClassificationPanel(Panel):
         return f"{head}{roots}<pre>{html.escape(sol.table())}</pre>"
 
 
-def build_classification_panel(preset="Table 4-3 (the report's choice)") -> ClassificationPanel:
+def build_classification_panel(
+    preset: str = "Table 4-3 (the report's choice)",
+) -> ClassificationPanel:
     """The interactive classification table, starting from ``preset`` (see :data:`PRESETS`).
 
     Controls: ``angular`` (include eq 4-10) and, per variable ``n`` of

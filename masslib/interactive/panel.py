@@ -9,6 +9,7 @@ PNG bytes to see that a change of a control changed the plot.
 from __future__ import annotations
 
 import io
+from typing import Any, Callable, Mapping
 
 import ipywidgets as widgets
 from matplotlib.backends.backend_agg import FigureCanvasAgg
@@ -29,7 +30,14 @@ class Panel:
         Figure size in inches.
     """
 
-    def __init__(self, controls, draw, *, figsize=(7.5, 4.0), dpi=90):
+    def __init__(
+        self,
+        controls: Mapping[str, Any],
+        draw: Callable[..., str | None],
+        *,
+        figsize: tuple[float, float] = (7.5, 4.0),
+        dpi: int = 90,
+    ) -> None:
         self.controls = dict(controls)
         self._draw = draw
         self.figure = Figure(figsize=figsize, dpi=dpi)
@@ -48,7 +56,7 @@ class Panel:
     def values(self) -> dict:
         return {k: w.value for k, w in self.controls.items()}
 
-    def set(self, **values):
+    def set(self, **values: Any) -> None:
         """Set several controls at once and redraw once."""
         for k, v in values.items():
             w = self.controls[k]
@@ -62,7 +70,7 @@ class Panel:
     def _changed(self, _change):
         self.update()
 
-    def update(self):
+    def update(self) -> None:
         self.figure.clear()
         text = self._draw(self.figure, **self.values)
         buf = io.BytesIO()

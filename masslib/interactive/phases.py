@@ -20,12 +20,19 @@ figure says so.
 from __future__ import annotations
 
 import math
+from typing import TYPE_CHECKING, Any, Sequence
 
 import ipywidgets as widgets
 
 from masslib.cases import broadside
 from masslib.cases.broadside import FORD_FINAL_TRACTIVE_EFFORT
 from masslib.interactive.panel import Panel
+
+if TYPE_CHECKING:
+    from matplotlib.axes import Axes
+
+    from masslib.cases.broadside import BroadsideCase
+    from masslib.physics.trajectory import Trajectory
 
 COLORS = ("C0", "C3")
 NAMES = ("Chevrolet", "Ford")
@@ -39,7 +46,13 @@ def _outline(ax, vehicle, x, y, heading, color, lw=1.0, alpha=1.0):
     ax.plot([x, front[0]], [y, front[1]], color=color, lw=0.8 * lw, alpha=alpha)
 
 
-def draw_scene(ax, case, trajectories=None, *, approach_ft=35.0):
+def draw_scene(
+    ax: Axes,
+    case: BroadsideCase,
+    trajectories: Sequence[Trajectory] | None = None,
+    *,
+    approach_ft: float = 35.0,
+) -> None:
     """Draw the broadside scene and, if given, both post-impact trajectories.
 
     Parameters
@@ -107,7 +120,12 @@ def draw_scene(ax, case, trajectories=None, *, approach_ft=35.0):
     ax.set_title(f"Broadside case, scene {sc.label.split(' ')[0]}", fontsize=10)
 
 
-def run_phases(case, chevrolet_speed_mph, ford_speed_mph, ford_rear_locked=True):
+def run_phases(
+    case: BroadsideCase,
+    chevrolet_speed_mph: float,
+    ford_speed_mph: float,
+    ford_rear_locked: bool = True,
+) -> Any:
     """TRAJECT for both cars from the given separation speeds, then CRASH.
 
     Returns
@@ -150,7 +168,10 @@ def _draw(fig, case, chevrolet_speed_mph, ford_speed_mph, ford_rear_locked):
 
 
 def build_phases_panel(
-    chevrolet_speed_mph=30.0, ford_speed_mph=40.0, ford_rear_locked=True, case=None
+    chevrolet_speed_mph: float = 30.0,
+    ford_speed_mph: float = 40.0,
+    ford_rear_locked: bool = True,
+    case: BroadsideCase | None = None,
 ) -> Panel:
     """Separation-speed sliders driving TRAJECT for both cars and CRASH.
 

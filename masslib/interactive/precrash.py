@@ -16,6 +16,7 @@ final time — and two conditions (chapter V, pre-crash analysis).
 from __future__ import annotations
 
 import math
+from typing import TYPE_CHECKING, Any
 
 import ipywidgets as widgets
 import numpy as np
@@ -24,6 +25,10 @@ from scipy.optimize import root
 from masslib.cases import broadside
 from masslib.interactive.broadside import COLORS, plot_scene, plot_vehicle
 from masslib.interactive.panel import Panel
+
+if TYPE_CHECKING:
+    from masslib.cases.broadside import BroadsideCase
+    from masslib.physics.trajectory import Trajectory
 from masslib.physics import trajectory
 
 #: Length of the synthetic pre-impact skid of the Chevrolet, ft (SYNTHETIC, not in the report).
@@ -36,19 +41,28 @@ LABEL = (
 )
 
 
-def impact_position_ft(case):
+def impact_position_ft(case: BroadsideCase) -> tuple[float, float]:
     """The Chevrolet's c.g. at impact: its separation position on the reconstructed scene, ft."""
     return case.scene.separation_ft[0]
 
 
-def start_position_ft(case, skid_ft=SYNTHETIC_SKID_FT):
+def start_position_ft(
+    case: BroadsideCase, skid_ft: float = SYNTHETIC_SKID_FT
+) -> tuple[float, float]:
     """Where the synthetic skid starts: ``skid_ft`` behind the impact position along 90°, ft."""
     x, y = impact_position_ft(case)
     th = math.radians(case.scene.heading_deg[0])
     return (x - skid_ft * math.cos(th), y - skid_ft * math.sin(th))
 
 
-def run_precrash(case, speed_mph, t_end_s, *, skid_ft=SYNTHETIC_SKID_FT, dt_s=0.01):
+def run_precrash(
+    case: BroadsideCase,
+    speed_mph: float,
+    t_end_s: float,
+    *,
+    skid_ft: float = SYNTHETIC_SKID_FT,
+    dt_s: float = 0.01,
+) -> Trajectory:
     """One pre-crash TRAJECT trial from the skid start, stopped at ``t_end_s``."""
     x, y = start_position_ft(case, skid_ft)
     return trajectory.simulate(
@@ -65,7 +79,7 @@ def run_precrash(case, speed_mph, t_end_s, *, skid_ft=SYNTHETIC_SKID_FT, dt_s=0.
     )
 
 
-def mismatch(case, traj, target_speed_mph):
+def mismatch(case: BroadsideCase, traj: Trajectory, target_speed_mph: float) -> tuple[float, float]:
     """(position error, speed error) of a trial at its final time.
 
     Position error, ft: signed distance of the final c.g. from the impact
@@ -79,7 +93,13 @@ def mismatch(case, traj, target_speed_mph):
     return float(along), float(traj.final_speed_mph - target_speed_mph)
 
 
-def match_impact(case, target_speed_mph, *, skid_ft=SYNTHETIC_SKID_FT, guess=(75.0, 0.4)):
+def match_impact(
+    case: BroadsideCase,
+    target_speed_mph: float,
+    *,
+    skid_ft: float = SYNTHETIC_SKID_FT,
+    guess: tuple[float, float] = (75.0, 0.4),
+) -> Any:
     """Initial speed (mph) and final time (s) that end at the impact point at the target speed.
 
     Solves the two mismatch conditions with ``scipy.optimize.root``.
@@ -103,7 +123,7 @@ def match_impact(case, target_speed_mph, *, skid_ft=SYNTHETIC_SKID_FT, guess=(75
 class PrecrashPanel(Panel):
     """Initial-speed and final-time sliders; ``last`` is the last Trajectory."""
 
-    def __init__(self, case, target_speed_mph, controls):
+    def __init__(self, case: BroadsideCase, target_speed_mph: float, controls: dict) -> None:
         self.case = case
         self.target_speed_mph = target_speed_mph
         self.last = None
@@ -182,7 +202,7 @@ class PrecrashPanel(Panel):
         )
 
 
-def build_precrash_panel(*, speed_mph=75.0, t_end_s=0.40) -> PrecrashPanel:
+def build_precrash_panel(*, speed_mph: float = 75.0, t_end_s: float = 0.40) -> PrecrashPanel:
     """Sliders for the initial speed (mph) and the final integration time (s).
 
     The target is the CRASH impact speed of the broadside case (68.2 mph,

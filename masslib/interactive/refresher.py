@@ -163,7 +163,7 @@ QUESTIONS = (
         "beta",
         "Corrected eq 3-22: lateral force as a fraction of F_max at <b>β = 1.5</b>?",
         "",
-        lambda: tire.lateral_force_ratio(1.5),
+        lambda: float(tire.lateral_force_ratio(1.5)),
         0.005,
         "f(β) = β − β|β|/3 + β³/27 = 1.5 − 0.75 + 0.125 = 0.875. The printed β³ (without "
         "/27) would give 3.13 — more than the friction allows (errata).",
@@ -216,7 +216,7 @@ QUESTIONS = (
 )
 
 
-def judge(question: Question, text: str):
+def judge(question: Question, text: str) -> tuple[str, str]:
     """(status, message) for a typed answer: status is 'empty', 'bad', 'right' or 'wrong'."""
     text = (text or "").strip()
     if not text:
@@ -241,7 +241,7 @@ def judge(question: Question, text: str):
 class SelfTestPanel(Panel):
     """The self-test; ``status`` is the verdict on the current answer."""
 
-    def __init__(self, controls):
+    def __init__(self, controls: dict) -> None:
         self.status = "empty"
         super().__init__(controls, self._draw_question, figsize=(6.5, 3.6))
         self.controls["question"].observe(self._new_question, names="value")

@@ -17,6 +17,7 @@ increasing to the left.
 from __future__ import annotations
 
 import math
+from typing import Any
 
 import ipywidgets as widgets
 import numpy as np
@@ -33,15 +34,15 @@ WHEEL_SPEED_MPH = 30.0
 
 
 def wheel_forces(
-    slip_angle_deg,
-    tractive_effort_pct,
-    mu,
+    slip_angle_deg: float,
+    tractive_effort_pct: float,
+    mu: float,
     *,
-    normal_load_lbf=DEFAULT_LOAD_LBF,
-    cornering_stiffness_lbf_per_deg=DEFAULT_STIFFNESS_LBF_PER_DEG,
-    speed_mph=WHEEL_SPEED_MPH,
-    c_mu_s_per_in=0.0,
-):
+    normal_load_lbf: float = DEFAULT_LOAD_LBF,
+    cornering_stiffness_lbf_per_deg: float = DEFAULT_STIFFNESS_LBF_PER_DEG,
+    speed_mph: float = WHEEL_SPEED_MPH,
+    c_mu_s_per_in: float = 0.0,
+) -> Any:
     """Forces on a wheel pointing along +x whose velocity makes ``slip_angle_deg`` with it.
 
     The wheel heading is 0 and the velocity direction γ = −α (eq 3-14 with
@@ -153,10 +154,12 @@ def _draw_circle(fig, tractive_effort_pct, slip_angle_deg, mu, normal_load_lbf):
     ax2.legend(fontsize=7, loc="upper left")
     fig.tight_layout()
     used = math.hypot(fc, fl) / fmax if fmax > 0 else 0.0
+    te = tractive_effort_pct
     return (
-        f"α = {alpha:.1f}°, tractive effort {tractive_effort_pct:.0f} % ({_mode(tractive_effort_pct)})"
+        f"α = {alpha:.1f}°, tractive effort {te:.0f} % ({_mode(te)})"
         f"<br><b>F_C = {fc:.0f} lbf, F_L = {fl:.0f} lbf, |F| = {math.hypot(fc, fl):.0f} lbf</b> "
-        f"= {100 * used:.0f} % of μW = {fmax:.0f} lbf; braking limit μW·cos α = {brake_limit:.0f} lbf"
+        f"= {100 * used:.0f} % of μW = {fmax:.0f} lbf; "
+        f"braking limit μW·cos α = {brake_limit:.0f} lbf"
     )
 
 
@@ -165,7 +168,10 @@ def _rect(w, h):
 
 
 def build_friction_circle(
-    tractive_effort_pct=-50.0, slip_angle_deg=5.0, mu=0.75, normal_load_lbf=DEFAULT_LOAD_LBF
+    tractive_effort_pct: float = -50.0,
+    slip_angle_deg: float = 5.0,
+    mu: float = 0.75,
+    normal_load_lbf: float = DEFAULT_LOAD_LBF,
 ) -> Panel:
     """The friction-circle panel.
 
@@ -213,7 +219,12 @@ def build_friction_circle(
     )
 
 
-def saturation_slip_deg(mu, normal_load_lbf, circumferential_lbf, cornering_stiffness_lbf_per_deg):
+def saturation_slip_deg(
+    mu: float,
+    normal_load_lbf: float,
+    circumferential_lbf: float,
+    cornering_stiffness_lbf_per_deg: float,
+) -> float:
     """Slip angle where eq 3-22 reaches full slide (β = 3, eq 3-21), deg."""
     remaining = math.sqrt(max((mu * normal_load_lbf) ** 2 - circumferential_lbf**2, 0.0))
     return tire.BETA_SATURATION * remaining / cornering_stiffness_lbf_per_deg
@@ -288,10 +299,10 @@ def _draw_curve(fig, tractive_effort_pct, mu, cornering_stiffness_lbf_per_deg, n
 
 
 def build_lateral_curve(
-    tractive_effort_pct=0.0,
-    mu=0.75,
-    cornering_stiffness_lbf_per_deg=DEFAULT_STIFFNESS_LBF_PER_DEG,
-    normal_load_lbf=DEFAULT_LOAD_LBF,
+    tractive_effort_pct: float = 0.0,
+    mu: float = 0.75,
+    cornering_stiffness_lbf_per_deg: float = DEFAULT_STIFFNESS_LBF_PER_DEG,
+    normal_load_lbf: float = DEFAULT_LOAD_LBF,
 ) -> Panel:
     """Lateral force against slip angle for a chosen effort, μ and stiffness.
 

@@ -17,11 +17,16 @@ the 60 s limit is drawn for its first 10 s and reported as such.
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING, Sequence
+
 import ipywidgets as widgets
 import numpy as np
 
 from masslib.cases import broadside
 from masslib.interactive.panel import Panel
+
+if TYPE_CHECKING:
+    from masslib.physics.vehicle import Vehicle
 from masslib.physics import trajectory
 from masslib.physics.vehicle import WHEEL_LABELS
 
@@ -31,8 +36,17 @@ OUTLINE_EVERY_S = 0.5
 
 
 def run(
-    vehicle, *, speed_mph, steer_deg, brake_pct, locked, mu, yaw_rate_deg_s=0.0, c_mu=0.0, dt_s=0.01
-):
+    vehicle: Vehicle,
+    *,
+    speed_mph: float,
+    steer_deg: float,
+    brake_pct: float,
+    locked: Sequence[bool],
+    mu: float,
+    yaw_rate_deg_s: float = 0.0,
+    c_mu: float = 0.0,
+    dt_s: float = 0.01,
+) -> trajectory.Trajectory:
     """One TRAJECT run from the panel's inputs.
 
     Parameters
@@ -163,14 +177,14 @@ def _draw(
 
 
 def build_traject_panel(
-    vehicle=None,
+    vehicle: Vehicle | None = None,
     *,
-    speed_mph=45.0,
-    steer_deg=0.0,
-    brake_pct=0.0,
-    locked=(True, True, False, False),
-    mu=0.75,
-    yaw_rate_deg_s=0.0,
+    speed_mph: float = 45.0,
+    steer_deg: float = 0.0,
+    brake_pct: float = 0.0,
+    locked: Sequence[bool] = (True, True, False, False),
+    mu: float = 0.75,
+    yaw_rate_deg_s: float = 0.0,
 ) -> Panel:
     """Sliders and check boxes driving one TRAJECT run.
 

@@ -17,13 +17,19 @@ from __future__ import annotations
 
 import html
 import io
+from typing import TYPE_CHECKING
 
 import ipywidgets as widgets
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 
+from masslib.devices.workstation import gdu as gdu_mod
 from masslib.devices.workstation import tablet as tb
 from masslib.devices.workstation.tablet_controller import COMMANDS, hexbytes
+
+if TYPE_CHECKING:
+    from masslib.workstation import Workstation
+    from masslib.workstation.drawing import ScaleDrawing
 
 GDU_KEYS = (
     ("O", b"O", "impact point fixed"),
@@ -34,9 +40,9 @@ GDU_KEYS = (
     ("X4", b"X4", "magnification 4"),
     ("A", b"A", "alphanumeric"),
     ("G", b"G", "graphic"),
-    ("^S freeze", b"\x13", "DC3 freeze"),
-    ("^Q resume", b"\x11", "DC1 resume"),
-    ("^C end", b"\x03", "ETX terminate"),
+    ("^S freeze", gdu_mod.DC3, "DC3 freeze"),
+    ("^Q resume", gdu_mod.DC1, "DC1 resume"),
+    ("^C end", gdu_mod.ETX, "ETX terminate"),
 )
 
 
@@ -59,7 +65,7 @@ class TabletPanel:
         ipympl canvas that takes mouse clicks) instead of a PNG image.
     """
 
-    def __init__(self, workstation, drawing, live: bool = False):
+    def __init__(self, workstation: Workstation, drawing: ScaleDrawing, live: bool = False) -> None:
         self.ws = workstation
         self.drawing = drawing
         if live:
@@ -93,7 +99,7 @@ class TabletPanel:
         self.ws.controller.pick(x_in, y_in)
         self.refresh()
 
-    def press(self, cell) -> None:
+    def press(self, cell: tb.Cell) -> None:
         """Pick a menu cell by its command byte or name ("ENTER", "VEH2" …)."""
         self.pick(*tb.cell_centre_in(cell))
 
@@ -149,7 +155,7 @@ class GDUPlayer:
         Pixel repetition for the PNG (3 → 768 × 576).
     """
 
-    def __init__(self, gdu, zoom: int = 3):
+    def __init__(self, gdu: gdu_mod.GDU, zoom: int = 3) -> None:
         self.gdu = gdu
         self.zoom = zoom
         self.image = widgets.Image(format="png", width=256 * zoom)

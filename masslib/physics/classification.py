@@ -30,6 +30,7 @@ from __future__ import annotations
 import itertools
 import math
 from dataclasses import dataclass, field
+from typing import Iterable, Mapping, Sequence
 
 import numpy as np
 from scipy.optimize import least_squares
@@ -37,6 +38,9 @@ from scipy.optimize import least_squares
 from masslib import limits, validate
 from masslib.physics.impact import COLLINEAR_SIN
 from masslib.units import RAD_PER_DEG, mph_to_in_s
+
+#: One value per vehicle (vehicle 1, vehicle 2).
+Pair = Sequence[float]
 
 MOST, LESS, LEAST, DEFINITE = "most certain", "less certain", "least certain", "definite unknown"
 
@@ -154,11 +158,11 @@ class Classification:
     explanation: str
 
     @property
-    def n_unknowns(self):
+    def n_unknowns(self) -> int:
         return len(self.unknown)
 
     @property
-    def solvable(self):
+    def solvable(self) -> bool:
         return self.status == "solvable"
 
     def table(self) -> str:
@@ -256,7 +260,9 @@ def _check_inputs(known, unknown, angular):
     return vals, unknown, polar
 
 
-def analyze(known, unknown, *, angular=True) -> Classification:
+def analyze(
+    known: Mapping[str, float], unknown: Iterable[str], *, angular: bool = True
+) -> Classification:
     """Count equations against unknowns and explain the verdict.
 
     Parameters
@@ -268,9 +274,9 @@ def analyze(known, unknown, *, angular=True) -> Classification:
     angular : bool
         Include eq 4-10 (six equations) or only eq 4-6 (four).
     """
-    vals, unknown, polar = _check_inputs(known, unknown, angular)
+    vals, names, polar = _check_inputs(known, unknown, angular)
     neq = 6 if angular else 4
-    nu = len(unknown)
+    nu = len(names)
     if nu > neq:
         status = "underdetermined"
         why = (
@@ -288,7 +294,7 @@ def analyze(known, unknown, *, angular=True) -> Classification:
     else:
         status, why = "solvable", f"{nu} unknowns and {neq} equations."
         # each equation block must contain enough unknowns
-        eq_unknowns = {e: [u for u in unknown if e in _occurs(u, polar)] for e in range(neq)}
+        eq_unknowns = {e: [u for u in names if e in _occurs(u, polar)] for e in range(neq)}
         for e in range(4, neq):
             if not eq_unknowns[e]:
                 j = e - 3
@@ -298,7 +304,7 @@ def analyze(known, unknown, *, angular=True) -> Classification:
                     f"the impulse are all known, so it can only check the data, while the "
                     f"momentum equations are left with too many unknowns."
                 )
-        per_vehicle = [sum(1 for u in unknown if _occurs(u, polar) == s) for s in ({0, 1}, {2, 3})]
+        per_vehicle = [sum(1 for u in names if _occurs(u, polar) == s) for s in ({0, 1}, {2, 3})]
         for j, k in enumerate(per_vehicle, start=1):
             if k > 2:
                 status = "structurally singular"
@@ -308,7 +314,7 @@ def analyze(known, unknown, *, angular=True) -> Classification:
                 )
     return Classification(
         known=vals,
-        unknown=unknown,
+        unknown=names,
         angular=angular,
         polar=polar,
         n_equations=neq,
@@ -369,9 +375,9 @@ def _singular_reason(cls, names, J):
         s = math.sin((v["theta2_pre"] - v["theta1_pre"]) * RAD_PER_DEG)
         if abs(s) < COLLINEAR_SIN:
             return (
-                f"heading_deg: sin(θ2o − θ1o) = {s:.4f}: the vehicles approached along nearly the same "
-                f"line, and linear momentum alone cannot separate their two speeds (eq 4-11 "
-                f"divides by this sine). Classify one speed as known."
+                f"heading_deg: sin(θ2o − θ1o) = {s:.4f}: the vehicles approached along nearly "
+                f"the same line, and linear momentum alone cannot separate their two speeds "
+                f"(eq 4-11 divides by this sine). Classify one speed as known."
             )
     _, sv, vt = np.linalg.svd(J)
     null = vt[-1]
@@ -384,26 +390,17 @@ def _singular_reason(cls, names, J):
 
 
 def _solve_block(cls, names, rng):
-    """Solve the square system for ``names``; returns (roots, method)."""
+    """Solve the square system for ``names``; returns (roots, method).
+
+    A linear system (a secant through random points matches the Jacobian)
+    is solved directly; otherwise a multi-start least-squares search
+    collects the distinct roots.
+    """
     f = _fun(cls, names)
-    th = (cls.known.get("theta1_pre"), cls.known.get("theta2_pre"))
-    if {"V1_pre", "V2_pre"} <= set(names) and None not in th:
-        if abs(math.sin((th[1] - th[0]) * RAD_PER_DEG)) < COLLINEAR_SIN:
-            raise UnsolvableClassification(
-                "singular classification: " + _singular_reason(cls, names, np.eye(len(names)))
-            )
+    _refuse_collinear_speeds(cls, names)
     x0 = _starts(names, rng)[0]
     J = _jac(f, x0)
-    # linear in the unknowns if a secant through random points matches J
-    lin = True
-    for _ in range(3):
-        x1 = x0 + rng.normal(size=x0.size) * np.maximum(np.abs(x0), 1.0)
-        if not np.allclose(
-            f(x1), f(x0) + J @ (x1 - x0), rtol=1e-6, atol=1e-6 * (1 + np.abs(f(x1)).max())
-        ):
-            lin = False
-            break
-    if lin:
+    if _is_linear(f, x0, J, rng):
         cond = np.linalg.cond(J)
         if not np.isfinite(cond) or cond > 1e10:
             raise UnsolvableClassification(
@@ -412,34 +409,7 @@ def _solve_block(cls, names, rng):
         x = x0 - np.linalg.solve(J, f(x0))
         x = x - np.linalg.solve(J, f(x))  # one refinement against finite-difference error
         return [x], "linear system, solved directly (numpy)"
-    roots = []
-    for s in _starts(names, rng):
-        sol = least_squares(f, s, x_scale="jac", xtol=1e-14, ftol=1e-14, gtol=1e-14, max_nfev=400)
-        scale = 1.0 + np.abs(f(np.zeros_like(s))).max()
-        if np.abs(sol.fun).max() > 1e-7 * scale:
-            continue
-        x = sol.x.copy()
-        for _ in range(3):  # polish with Newton steps
-            Jx = _jac(f, x)
-            if np.linalg.cond(Jx) > 1e12:
-                break
-            x = x - np.linalg.solve(Jx, f(x))
-        for k, n in enumerate(names):  # canonical angles and positive |F|
-            if n == "F" and x[k] < 0:
-                x[k] = -x[k]
-                if "zeta" in names:
-                    x[names.index("zeta")] += math.pi
-            if _meta(n)[1] == "deg":
-                x[k] = math.remainder(x[k], 2 * math.pi) % (2 * math.pi)
-        if any(n in ("V1_pre", "V2_pre") and x[k] < -1e-9 for k, n in enumerate(names)):
-            continue  # a negative speed is the mirror of a reversed direction
-        if not any(np.allclose(x, r, rtol=1e-6, atol=1e-6) for r in roots):
-            Jr = _jac(f, x)
-            if np.linalg.cond(Jr) > 1e10:
-                raise UnsolvableClassification(
-                    "singular classification: " + _singular_reason(cls, names, Jr)
-                )
-            roots.append(x)
+    roots = _nonlinear_roots(cls, names, f, rng)
     if not roots:
         raise UnsolvableClassification(
             "no solution: no values of "
@@ -449,7 +419,72 @@ def _solve_block(cls, names, rng):
     return roots, "non-linear system, solved numerically (scipy least_squares, multi-start)"
 
 
-def solve_classification(known, unknown, *, angular=True, seed=0) -> Solution:
+def _refuse_collinear_speeds(cls, names):
+    """Both approach speeds unknown on nearly the same line: eq 4-11 divides by ~0."""
+    th = (cls.known.get("theta1_pre"), cls.known.get("theta2_pre"))
+    if {"V1_pre", "V2_pre"} <= set(names) and None not in th:
+        if abs(math.sin((th[1] - th[0]) * RAD_PER_DEG)) < COLLINEAR_SIN:
+            raise UnsolvableClassification(
+                "singular classification: " + _singular_reason(cls, names, np.eye(len(names)))
+            )
+
+
+def _is_linear(f, x0, J, rng) -> bool:
+    """Whether secants through three random points all match the Jacobian at ``x0``."""
+    for _ in range(3):
+        x1 = x0 + rng.normal(size=x0.size) * np.maximum(np.abs(x0), 1.0)
+        if not np.allclose(
+            f(x1), f(x0) + J @ (x1 - x0), rtol=1e-6, atol=1e-6 * (1 + np.abs(f(x1)).max())
+        ):
+            return False
+    return True
+
+
+def _nonlinear_roots(cls, names, f, rng) -> list:
+    """Distinct roots from a multi-start least-squares search, Newton-polished."""
+    roots: list = []
+    for s in _starts(names, rng):
+        sol = least_squares(f, s, x_scale="jac", xtol=1e-14, ftol=1e-14, gtol=1e-14, max_nfev=400)
+        scale = 1.0 + np.abs(f(np.zeros_like(s))).max()
+        if np.abs(sol.fun).max() > 1e-7 * scale:
+            continue
+        x = _canonical(names, _newton_polish(f, sol.x.copy()))
+        if any(n in ("V1_pre", "V2_pre") and x[k] < -1e-9 for k, n in enumerate(names)):
+            continue  # a negative speed is the mirror of a reversed direction
+        if not any(np.allclose(x, r, rtol=1e-6, atol=1e-6) for r in roots):
+            Jr = _jac(f, x)
+            if np.linalg.cond(Jr) > 1e10:
+                raise UnsolvableClassification(
+                    "singular classification: " + _singular_reason(cls, names, Jr)
+                )
+            roots.append(x)
+    return roots
+
+
+def _newton_polish(f, x):
+    for _ in range(3):
+        Jx = _jac(f, x)
+        if np.linalg.cond(Jx) > 1e12:
+            break
+        x = x - np.linalg.solve(Jx, f(x))
+    return x
+
+
+def _canonical(names, x):
+    """Angles in [0, 2π) and a positive impulse magnitude |F| (ζ turned by π)."""
+    for k, n in enumerate(names):
+        if n == "F" and x[k] < 0:
+            x[k] = -x[k]
+            if "zeta" in names:
+                x[names.index("zeta")] += math.pi
+        if _meta(n)[1] == "deg":
+            x[k] = math.remainder(x[k], 2 * math.pi) % (2 * math.pi)
+    return x
+
+
+def solve_classification(
+    known: Mapping[str, float], unknown: Iterable[str], *, angular: bool = True, seed: int = 0
+) -> Solution:
     """Solve eqs 4-6 (and 4-10) for the marked unknowns.
 
     Raises
@@ -530,14 +565,14 @@ def _solve_angular(cls, rest):
 
 def table_4_3_known(
     *,
-    mass,
-    yaw_inertia,
-    post_speed_mph,
-    post_direction_deg,
-    post_yaw_rate_deg_s,
-    heading_deg,
-    pre_yaw_rate_deg_s=(0.0, 0.0),
-):
+    mass: Pair,
+    yaw_inertia: Pair,
+    post_speed_mph: Pair,
+    post_direction_deg: Pair,
+    post_yaw_rate_deg_s: Pair,
+    heading_deg: Pair,
+    pre_yaw_rate_deg_s: Pair = (0.0, 0.0),
+) -> dict[str, float]:
     """The known values of the Table 4-3 classification, from CRASH-style inputs."""
     k = {
         "m1": mass[0],

@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from typing import Sequence
 
 import numpy as np
 
@@ -31,7 +32,7 @@ MAX_LENGTH_IN = 600.0
 MAX_MASS = 500.0  # lbf·s²/in, about 190,000 lbf of weight
 
 
-def box_yaw_inertia(mass, length_in, width_in):
+def box_yaw_inertia(mass: float, length_in: float, width_in: float) -> float:
     """Yaw inertia of a uniform rectangular slab, m(L² + W²)/12, lbf·s²·in.
 
     The report gives no yaw inertias for the broadside case.  With L the
@@ -44,7 +45,9 @@ def box_yaw_inertia(mass, length_in, width_in):
     return mass * (length_in**2 + width_in**2) / 12.0
 
 
-def load_corrected_cornering_stiffness(cs_lbf_per_deg, cs_graph_at_1200_lbf, cs_graph_at_load):
+def load_corrected_cornering_stiffness(
+    cs_lbf_per_deg: float, cs_graph_at_1200_lbf: float, cs_graph_at_load: float
+) -> tuple[float, float]:
     """Scale a tabulated cornering stiffness to the actual wheel load.
 
     The chapter V procedure: a tire table gives the stiffness at 1200 lbf;
@@ -146,18 +149,18 @@ class Vehicle:
     def from_weight(
         cls,
         *,
-        name,
-        weight_lbf,
-        a_in,
-        b_in,
-        tread_in,
-        front_bumper_in,
-        rear_bumper_in,
-        width_in,
-        cornering_stiffness_lbf_per_deg=150.0,
-        yaw_inertia=None,
-        rear_steer_deg=0.0,
-    ):
+        name: str,
+        weight_lbf: float,
+        a_in: float,
+        b_in: float,
+        tread_in: float,
+        front_bumper_in: float,
+        rear_bumper_in: float,
+        width_in: float,
+        cornering_stiffness_lbf_per_deg: float | Sequence[float] = 150.0,
+        yaw_inertia: float | None = None,
+        rear_steer_deg: float = 0.0,
+    ) -> Vehicle:
         """Build a vehicle from investigator data: weight in lbf, sizes in in.
 
         ``cornering_stiffness_lbf_per_deg`` may be one value for all four
@@ -183,18 +186,18 @@ class Vehicle:
     def from_mass(
         cls,
         *,
-        name,
-        mass,
-        a_in,
-        b_in,
-        tread_in,
-        front_bumper_in,
-        rear_bumper_in,
-        width_in,
-        cornering_stiffness_lbf_per_deg=150.0,
-        yaw_inertia=None,
-        rear_steer_deg=0.0,
-    ):
+        name: str,
+        mass: float,
+        a_in: float,
+        b_in: float,
+        tread_in: float,
+        front_bumper_in: float,
+        rear_bumper_in: float,
+        width_in: float,
+        cornering_stiffness_lbf_per_deg: float | Sequence[float] = 150.0,
+        yaw_inertia: float | None = None,
+        rear_steer_deg: float = 0.0,
+    ) -> Vehicle:
         """As :meth:`from_weight`, with the mass in lbf·s²/in (Table 5-5 gives mass)."""
         cs = validate.per_wheel(
             "cornering_stiffness_lbf_per_deg",
@@ -280,7 +283,7 @@ class Vehicle:
             )
         return self._cache["pos"].copy()
 
-    def wheel_polar(self):
+    def wheel_polar(self) -> tuple[tuple[float, ...], tuple[float, ...]]:
         """The report's wheel radii r_i (in) and angles φ_i (rad), eqs 3-1 … 3-4.
 
         Front wheels: r_f = √(a² + (c/2)²), tan φ_f = (c/2)/a.  Rear wheels,
@@ -298,7 +301,9 @@ class Vehicle:
         r_4 = half * math.cos(ps) / math.sin(phi_4)
         return (r_f, r_f, r_3, r_4), (phi_f, phi_f, phi_3, phi_4)
 
-    def outline_ft(self, x_ft=0.0, y_ft=0.0, heading_deg=0.0) -> np.ndarray:
+    def outline_ft(
+        self, x_ft: float = 0.0, y_ft: float = 0.0, heading_deg: float = 0.0
+    ) -> np.ndarray:
         """Body corners on the ground, ft: (4, 2) array, front-right first, counter-clockwise."""
         f, r, h = self.front_bumper_in, -self.rear_bumper_in, self.width_in / 2.0
         body = np.array([[f, -h], [f, h], [r, h], [r, -h]]) / IN_PER_FT

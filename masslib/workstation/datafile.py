@@ -21,44 +21,44 @@ from __future__ import annotations
 import copy
 import json
 
-from masslib.devices.workstation.tablet_controller import COMMANDS
+from masslib.devices.workstation.tablet_controller import COMMANDS, NEEDS_IMPACT, Cmd
 
 #: command byte -> (scope, field name).  Scopes: scene, vehicle (shared),
 #: area, area_vehicle, area_zone (edited in the current data mode).
-FIELDS = {
-    0x35: ("scene", "image_area_in"),
-    0x34: ("scene", "scale_ft_per_in"),
-    0x32: ("scene", "n_vehicles"),
-    0x20: ("scene", "impact_ft100"),
-    0x28: ("vehicle", "a_in10"),
-    0x27: ("vehicle", "b_in10"),
-    0x26: ("vehicle", "tread_in10"),
-    0x25: ("vehicle", "mass100"),
-    0x24: ("vehicle", "front_bumper_in10"),
-    0x23: ("vehicle", "rear_bumper_in10"),
-    0x22: ("vehicle", "width_in10"),
-    0x07: ("vehicle", "cornering_stiffness100"),
-    0x31: ("area", "t0_ms"),
-    0x30: ("area", "t1_ms"),
-    0x2F: ("area", "dt_ms"),
-    0x1F: ("area_vehicle", "pos0_ft100"),
-    0x1E: ("area_vehicle", "dir0_deg"),
-    0x1D: ("area_vehicle", "vdir0_deg"),
-    0x1C: ("area_vehicle", "v0_mph10"),
-    0x1B: ("area_vehicle", "yaw0_deg_s10"),
-    0x19: ("area_vehicle", "pos1_ft100"),
-    0x18: ("area_vehicle", "dir1_deg"),
-    0x14: ("area_vehicle", "n_steer_zones"),
-    0x0F: ("area_vehicle", "n_tractive_zones"),
-    0x0E: ("area_vehicle", "n_friction_zones"),
-    0x13: ("area_vehicle", "steer_boundary_ft100"),
-    0x0B: ("area_vehicle", "tractive_boundary_ft100"),
-    0x0A: ("area_vehicle", "friction_boundary_ft100"),
-    0x12: ("area_zone", "rear_steer_deg"),
-    0x11: ("area_zone", "steer_deg"),
-    0x0D: ("area_zone", "tractive_pct10"),
-    0x09: ("area_zone", "mu100"),
-    0x08: ("area_zone", "c_mu_1e5"),
+FIELDS: dict[int, tuple[str, str]] = {
+    Cmd.IMAGE_AREA: ("scene", "image_area_in"),
+    Cmd.SCALE: ("scene", "scale_ft_per_in"),
+    Cmd.N_VEHICLES: ("scene", "n_vehicles"),
+    Cmd.IMPACT_POINT: ("scene", "impact_ft100"),
+    Cmd.CG_TO_FRONT_AXLE: ("vehicle", "a_in10"),
+    Cmd.CG_TO_REAR_AXLE: ("vehicle", "b_in10"),
+    Cmd.TREAD: ("vehicle", "tread_in10"),
+    Cmd.MASS: ("vehicle", "mass100"),
+    Cmd.CG_TO_FRONT_BUMPER: ("vehicle", "front_bumper_in10"),
+    Cmd.CG_TO_REAR_BUMPER: ("vehicle", "rear_bumper_in10"),
+    Cmd.WIDTH: ("vehicle", "width_in10"),
+    Cmd.CORNERING_STIFFNESS: ("vehicle", "cornering_stiffness100"),
+    Cmd.INITIAL_TIME: ("area", "t0_ms"),
+    Cmd.FINAL_TIME: ("area", "t1_ms"),
+    Cmd.TIME_STEP: ("area", "dt_ms"),
+    Cmd.INITIAL_POSITION: ("area_vehicle", "pos0_ft100"),
+    Cmd.INITIAL_DIRECTION: ("area_vehicle", "dir0_deg"),
+    Cmd.INITIAL_VELOCITY_DIRECTION: ("area_vehicle", "vdir0_deg"),
+    Cmd.INITIAL_VELOCITY: ("area_vehicle", "v0_mph10"),
+    Cmd.INITIAL_YAW_RATE: ("area_vehicle", "yaw0_deg_s10"),
+    Cmd.FINAL_POSITION: ("area_vehicle", "pos1_ft100"),
+    Cmd.FINAL_DIRECTION: ("area_vehicle", "dir1_deg"),
+    Cmd.N_STEER_ZONES: ("area_vehicle", "n_steer_zones"),
+    Cmd.N_TRACTIVE_ZONES: ("area_vehicle", "n_tractive_zones"),
+    Cmd.N_FRICTION_ZONES: ("area_vehicle", "n_friction_zones"),
+    Cmd.STEER_BOUNDARY: ("area_vehicle", "steer_boundary_ft100"),
+    Cmd.TRACTIVE_BOUNDARY: ("area_vehicle", "tractive_boundary_ft100"),
+    Cmd.FRICTION_BOUNDARY: ("area_vehicle", "friction_boundary_ft100"),
+    Cmd.REAR_STEER: ("area_zone", "rear_steer_deg"),
+    Cmd.FRONT_STEER: ("area_zone", "steer_deg"),
+    Cmd.TRACTIVE_EFFORT: ("area_zone", "tractive_pct10"),
+    Cmd.FRICTION: ("area_zone", "mu100"),
+    Cmd.VELOCITY_CORRECTION: ("area_zone", "c_mu_1e5"),
 }
 FORMAT = "masslib-workstation-datafile-1"
 
@@ -123,10 +123,10 @@ class DataFile:
         n_veh = sc.get("n_vehicles")
         if vehicle and n_veh is not None and vehicle > n_veh:
             return f"VEHICLE {vehicle} BUT ONLY {n_veh} VEHICLE(S)"
-        if code in (0x1F, 0x19, 0x13, 0x0B, 0x0A) and "impact_ft100" not in sc:
+        if code in NEEDS_IMPACT and "impact_ft100" not in sc:
             return "IMPACT POINT (20H) NEEDED FIRST"
-        if code == 0x32 and n_veh is not None and value < n_veh:
-            for v in range(value + 1, 3):
+        if code == Cmd.N_VEHICLES and n_veh is not None and values[0] < n_veh:
+            for v in range(values[0] + 1, 3):
                 self.content["vehicles"][str(v)] = {}
         if scope == "scene":
             sc[name] = value

@@ -16,10 +16,14 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
 from masslib.devices.workstation import tablet as tb
+
+if TYPE_CHECKING:
+    from matplotlib.axes import Axes
 
 TICK_IN = 1.5
 LABEL = "reconstructed scale drawing (the report's Fig. 5-5 is missing)"
@@ -88,14 +92,14 @@ class ScaleDrawing:
     background_in: list  # road-edge polylines
     label: str = LABEL
 
-    def to_in(self, x_ft, y_ft):
+    def to_in(self, x_ft: float, y_ft: float) -> tuple[float, float]:
         """Scene ft (impact point origin) → tablet inches."""
         return (
             self.impact_in[0] + x_ft / self.scale_ft_per_in,
             self.impact_in[1] + y_ft / self.scale_ft_per_in,
         )
 
-    def along(self, i: int, tick: str, distance_in: float = 1.0):
+    def along(self, i: int, tick: str, distance_in: float = 1.0) -> tuple[float, ...]:
         """A point ``distance_in`` from c.g. ``i`` along one of its ticks."""
         base = self.rest_in[i] if tick == "rest" else self.cg_in[i]
         end = {
@@ -106,7 +110,7 @@ class ScaleDrawing:
         d = np.subtract(end, base)
         return tuple(np.add(base, d / np.hypot(*d) * distance_in))
 
-    def plot(self, ax=None, menu: bool = False):
+    def plot(self, ax: Axes | None = None, menu: bool = False) -> Axes:
         """Draw the scale drawing (and optionally the menu strip) on a matplotlib axis."""
         import matplotlib.pyplot as plt
 
@@ -158,7 +162,10 @@ class ScaleDrawing:
 
 
 def scene_drawing(
-    scene, scale_ft_per_in: float = 10.0, impact_in: tuple = (10.0, 3.5), label: str = LABEL
+    scene: Any,
+    scale_ft_per_in: float = 10.0,
+    impact_in: tuple[float, float] = (10.0, 3.5),
+    label: str = LABEL,
 ) -> ScaleDrawing:
     """A scale drawing of a two-vehicle scene, as the tablet sees it.
 

@@ -24,19 +24,20 @@ from __future__ import annotations
 
 import numpy as np
 
+from masslib.devices.workstation.tablet import Cmd
 from masslib.physics import impact, trajectory
 from masslib.physics.vehicle import Vehicle
 from masslib.validate import InputError
 
 GEOMETRY = (
-    ("a_in10", 0x28),
-    ("b_in10", 0x27),
-    ("tread_in10", 0x26),
-    ("mass100", 0x25),
-    ("front_bumper_in10", 0x24),
-    ("rear_bumper_in10", 0x23),
-    ("width_in10", 0x22),
-    ("cornering_stiffness100", 0x07),
+    ("a_in10", Cmd.CG_TO_FRONT_AXLE),
+    ("b_in10", Cmd.CG_TO_REAR_AXLE),
+    ("tread_in10", Cmd.TREAD),
+    ("mass100", Cmd.MASS),
+    ("front_bumper_in10", Cmd.CG_TO_FRONT_BUMPER),
+    ("rear_bumper_in10", Cmd.CG_TO_REAR_BUMPER),
+    ("width_in10", Cmd.WIDTH),
+    ("cornering_stiffness100", Cmd.CORNERING_STIFFNESS),
 )
 
 

@@ -23,16 +23,20 @@ shared/notes/devices.md §2.5):
 
 from __future__ import annotations
 
+import os
 import struct
 import tempfile
 from dataclasses import dataclass
-from typing import NamedTuple
+from typing import NamedTuple, Sequence
 
 from masslib.devices.workstation import gdu as gdu_mod
+from masslib.devices.workstation.tablet import Tablet
 from masslib.devices.workstation.tablet_controller import (
     BEEP_S,
     COMMANDS,
     Beep,
+    Cmd,
+    CommandSpec,
     TabletController,
     hexbytes,
     pack_values,
@@ -66,6 +70,40 @@ REJECT_PREFIXES = (
     "IMAGE AREA",
 )
 
+NO_FILE_OPEN = "NO FILE OPEN (NEW 43H OR OLD 44H)"
+_FILE_COMMANDS = (Cmd.OLD_FILE, Cmd.NEW_FILE, Cmd.DELETE_FILE, Cmd.SAVE_FILE, Cmd.LIBRARY)
+_MODES: dict[int, str] = {Cmd.PRE_CRASH_MODE: "pre", Cmd.POST_CRASH_MODE: "post"}
+_EXECUTES: dict[int, str] = {
+    Cmd.EXECUTE_PRE_CRASH: "pre",
+    Cmd.EXECUTE_POST_CRASH: "post",
+    Cmd.EXECUTE_CRASH: "crash",
+}
+
+
+def _framing_problem(packet: bytes) -> str | None:
+    """Why a packet is not one whole Table 5-1 command, or None."""
+    if not packet:
+        return "TRUNCATED PACKET (EMPTY)"
+    code = packet[0]
+    if code not in COMMANDS:
+        return f"UNKNOWN COMMAND BYTE {code:02X}H"
+    need = COMMANDS[code].payload_len
+    if len(packet) != 1 + need:
+        return f"BAD PACKET LENGTH {len(packet) - 1} FOR {code:02X}H (NEEDS {need})"
+    return None
+
+
+def _payload_problem(spec: CommandSpec, vehicle: int, zone: int, values: list[int]) -> str | None:
+    """Why a well-framed packet's vehicle, zone or values are not accepted, or None."""
+    if "v" in spec.prefix and vehicle not in (1, 2):
+        return f"VEHICLE BYTE {vehicle} NOT 1 OR 2"
+    if "z" in spec.prefix and zone not in (1, 2):
+        return f"ZONE BYTE {zone} NOT 1 OR 2"
+    for v in values:
+        if not spec.lo <= v <= spec.hi:
+            return f"OUT OF RANGE: {spec.name.upper()} {v} ({spec.lo}..{spec.hi})"
+    return None
+
 
 class Response(NamedTuple):
     """The host's answer to one packet: ``ok`` and the message shown."""
@@ -94,7 +132,12 @@ class MassOS:
         The display; one is created with this O.S. as its source.
     """
 
-    def __init__(self, library_dir=None, beeps: list | None = None, gdu=None):
+    def __init__(
+        self,
+        library_dir: str | os.PathLike[str] | None = None,
+        beeps: list[Beep] | None = None,
+        gdu: gdu_mod.GDU | None = None,
+    ) -> None:
         if library_dir is None:
             self._tmp = tempfile.TemporaryDirectory(prefix="mass-library-")
             library_dir = self._tmp.name
@@ -130,7 +173,7 @@ class MassOS:
         return r
 
     # ------------------------------------------------------------------ byte stream
-    def receive_bytes(self, data: bytes, times=None) -> list[Response]:
+    def receive_bytes(self, data: bytes, times: Sequence[float] | None = None) -> list[Response]:
         """Parse a byte stream into packets (partial packets wait for more bytes).
 
         ``times`` (optional, one per byte, s) lets a gap of more than 0.1 s
@@ -168,50 +211,49 @@ class MassOS:
 
     # ------------------------------------------------------------------ one packet
     def receive_packet(self, packet: bytes) -> Response:
-        """Act on one complete packet (command byte + payload)."""
+        """Act on one complete packet (command byte + payload).
+
+        Steps: framing (command byte and length), a library listing in
+        progress takes the packet, disarm a pending confirmation, check the
+        payload, then dispatch: file, mode, execute, terminate or data entry.
+        """
         packet = bytes(packet)
-        if not packet:
-            return self._reject(packet, "TRUNCATED PACKET (EMPTY)")
-        code = packet[0]
-        if code not in COMMANDS:
-            return self._reject(packet, f"UNKNOWN COMMAND BYTE {code:02X}H")
-        spec = COMMANDS[code]
-        if len(packet) != 1 + spec.payload_len:
-            return self._reject(
-                packet,
-                f"BAD PACKET LENGTH {len(packet) - 1} FOR {code:02X}H (NEEDS {spec.payload_len})",
-            )
+        problem = _framing_problem(packet)
+        if problem:
+            return self._reject(packet, problem)
         if self._listing is not None:
             return self._listing_packet(packet)
         armed, self._armed = self._armed, None
+        code = packet[0]
+        spec = COMMANDS[code]
         vehicle, zone, values = unpack_values(spec, packet[1:])
-        if "v" in spec.prefix and vehicle not in (1, 2):
-            return self._reject(packet, f"VEHICLE BYTE {vehicle} NOT 1 OR 2")
-        if "z" in spec.prefix and zone not in (1, 2):
-            return self._reject(packet, f"ZONE BYTE {zone} NOT 1 OR 2")
-        for v in values:
-            if not spec.lo <= v <= spec.hi:
-                return self._reject(
-                    packet, f"OUT OF RANGE: {spec.name.upper()} {v} ({spec.lo}..{spec.hi})"
-                )
-        if code != 0x2D and self.current is not None:
+        problem = _payload_problem(spec, vehicle, zone, values)
+        if problem:
+            return self._reject(packet, problem)
+        if code != Cmd.BACKGROUND_POINT and self.current is not None:
             self.current.end_polyline()
-        if code in (0x44, 0x43, 0x42, 0x41, 0x40):
+        if code in _FILE_COMMANDS:
             return self._file_command(packet, values[0], armed == packet)
-        if code in (0x3E, 0x3D):
+        if code in _MODES:
             if self.current is None:
-                return self._reject(packet, "NO FILE OPEN (NEW 43H OR OLD 44H)")
-            self.mode = "pre" if code == 0x3E else "post"
+                return self._reject(packet, NO_FILE_OPEN)
+            self.mode = _MODES[code]
             return self._ok(packet, f"{self.mode.upper()}-CRASH DATA MODE")
-        if code in (0x3B, 0x39, 0x3A):
-            return self._execute(packet, {0x3B: "pre", 0x39: "post", 0x3A: "crash"}[code])
-        if code == 0x3F:
+        if code in _EXECUTES:
+            return self._execute(packet, _EXECUTES[code])
+        if code == Cmd.TERMINATE:
             return self._ok(packet, "")
+        return self._data_entry(packet, code, vehicle, zone, values)
+
+    def _data_entry(
+        self, packet: bytes, code: int, vehicle: int, zone: int, values: list[int]
+    ) -> Response:
+        """A data command for the open file (background, scene, vehicle, area)."""
         if self.current is None:
-            return self._reject(packet, "NO FILE OPEN (NEW 43H OR OLD 44H)")
-        if code == 0x2C:
+            return self._reject(packet, NO_FILE_OPEN)
+        if code == Cmd.END_POLYLINE:
             return self._ok(packet, "BACKGROUND LINE ENDED")
-        if code == 0x2D:
+        if code == Cmd.BACKGROUND_POINT:
             if "image_area_in" not in self.current.scene:
                 return self._reject(packet, "IMAGE AREA (35H) NEEDED FIRST")
             self.current.add_background_point(*values)
@@ -230,11 +272,11 @@ class MassOS:
     def _file_command(self, packet: bytes, n: int, confirmed: bool) -> Response:
         code = packet[0]
         lib = self.library
-        if code == 0x43:
+        if code == Cmd.NEW_FILE:
             self.current, self.number, self.dirty, self.mode = DataFile(), n, True, None
             self.gdu.selected_file = n
             return self._ok(packet, f"NEW FILE {n:03d}")
-        if code == 0x44:
+        if code == Cmd.OLD_FILE:
             raw = lib.read_bytes(n)
             if raw is None:
                 return self._reject(packet, f"FILE {n:03d} NOT FOUND")
@@ -245,11 +287,11 @@ class MassOS:
             self.number, self.dirty, self.mode = n, False, None
             self.gdu.selected_file = n
             return self._ok(packet, f"OLD FILE {n:03d}")
-        if code == 0x40:
+        if code == Cmd.LIBRARY:
             entries = [index_line(st) for st in lib.index()] or ["(LIBRARY EMPTY)"]
             self._listing = _Listing(entries)
             return self._show_listing_page(packet)
-        if code == 0x42:
+        if code == Cmd.DELETE_FILE:
             if not lib.exists(n):
                 return self._reject(packet, f"FILE {n:03d} NOT FOUND")
             if not confirmed:
@@ -257,7 +299,7 @@ class MassOS:
                 return self._ok(packet, "REPEAT TO CONFIRM")
             removed = lib.delete(n)
             return self._ok(packet, f"FILE {n:03d} DELETED ({' '.join(removed).upper()})")
-        # 0x41 save
+        # Cmd.SAVE_FILE
         if self.current is None:
             return self._reject(packet, "NOTHING TO SAVE: NO FILE OPEN")
         if lib.exists(n) and not confirmed:
@@ -271,6 +313,8 @@ class MassOS:
 
     def _show_listing_page(self, packet: bytes) -> Response:
         lst = self._listing
+        if lst is None:  # only called while a listing is open
+            raise RuntimeError("no library listing is open")
         page = lst.entries[lst.index : lst.index + 3]
         lst.index += 3
         for line in ["FILE LIBRARY", *page]:
@@ -281,7 +325,7 @@ class MassOS:
         return self._ok(packet, "ANY COMMAND: MORE / TERM: END")
 
     def _listing_packet(self, packet: bytes) -> Response:
-        if packet[0] == 0x3F:
+        if packet[0] == Cmd.TERMINATE:
             self._listing = None
             return self._ok(packet, "LIBRARY LISTING ENDED")
         return self._show_listing_page(packet)
@@ -289,12 +333,13 @@ class MassOS:
     # ------------------------------------------------------------------ execute
     def _execute(self, packet: bytes, what: str) -> Response:
         if self.number is None:
-            return self._reject(packet, "NO FILE OPEN (NEW 43H OR OLD 44H)")
+            return self._reject(packet, NO_FILE_OPEN)
         raw = self.library.read_bytes(self.number)
         if raw is None:
             return self._reject(packet, f"NOT SAVED: SAVE FILE {self.number:03d} FIRST")
         lost = self.dirty
         saved = DataFile.from_bytes(raw)
+        res: object  # an ImpactResult for CRASH, the trajectories for TRAJECT
         try:
             if what == "crash":
                 out, res = execute.run_crash(saved.content)
@@ -332,7 +377,7 @@ class MassOS:
         return None if raw is None else DataFile.from_bytes(raw).lines()
 
     # ------------------------------------------------------------------ Python API
-    def command(self, code: int, *values, vehicle: int = 1, zone: int = 1) -> Response:
+    def command(self, code: int, *values: int, vehicle: int = 1, zone: int = 1) -> Response:
         """Send any Table 5-1 command with already-scaled integer values."""
         spec = COMMANDS[code]
         try:
@@ -342,37 +387,41 @@ class MassOS:
         return self.receive_packet(packet)
 
     def new(self, n: int) -> Response:
-        return self.command(0x43, n)
+        return self.command(Cmd.NEW_FILE, n)
 
     def old(self, n: int) -> Response:
-        return self.command(0x44, n)
+        return self.command(Cmd.OLD_FILE, n)
 
     def save(self, n: int | None = None) -> Response:
-        return self.command(0x41, self.number if n is None else n)
+        """Save the open file under ``n`` (default: its own number)."""
+        target = self.number if n is None else n
+        if target is None:
+            return self._reject(bytes([Cmd.SAVE_FILE]), "NOTHING TO SAVE: NO FILE OPEN")
+        return self.command(Cmd.SAVE_FILE, target)
 
     def delete(self, n: int) -> Response:
-        return self.command(0x42, n)
+        return self.command(Cmd.DELETE_FILE, n)
 
     def display_library(self) -> Response:
-        return self.command(0x40, 0)
+        return self.command(Cmd.LIBRARY, 0)
 
     def pre_crash_mode(self) -> Response:
-        return self.command(0x3E)
+        return self.command(Cmd.PRE_CRASH_MODE)
 
     def post_crash_mode(self) -> Response:
-        return self.command(0x3D)
+        return self.command(Cmd.POST_CRASH_MODE)
 
     def execute_pre_crash(self) -> Response:
-        return self.command(0x3B)
+        return self.command(Cmd.EXECUTE_PRE_CRASH)
 
     def execute_post_crash(self) -> Response:
-        return self.command(0x39)
+        return self.command(Cmd.EXECUTE_POST_CRASH)
 
     def execute_crash(self) -> Response:
-        return self.command(0x3A)
+        return self.command(Cmd.EXECUTE_CRASH)
 
     def terminate(self) -> Response:
-        return self.command(0x3F)
+        return self.command(Cmd.TERMINATE)
 
     def files(self) -> list[dict]:
         """The library index (one status dict per file number in use)."""
@@ -386,7 +435,9 @@ class Workstation:
     whose messages and outputs appear on ``ws.gdu``.
     """
 
-    def __init__(self, library_dir=None, tablet=None):
+    def __init__(
+        self, library_dir: str | os.PathLike[str] | None = None, tablet: Tablet | None = None
+    ) -> None:
         self.beeps: list = []
         self.os = MassOS(library_dir, beeps=self.beeps)
         self.gdu = self.os.gdu

@@ -65,7 +65,7 @@ def content_hash(data: bytes) -> str:
 class FileLibrary:
     """Numbered files in a directory (created if missing)."""
 
-    def __init__(self, directory):
+    def __init__(self, directory: str | os.PathLike[str]) -> None:
         self.directory = Path(directory)
         self.directory.mkdir(parents=True, exist_ok=True)
 
@@ -123,7 +123,7 @@ class FileLibrary:
         """Status of a number: data file present, each output none/current/stale."""
         raw = self.read_bytes(number, "dat")
         h = None if raw is None else content_hash(raw)
-        st = {"file": number, "data": raw is not None}
+        st: dict[str, object] = {"file": number, "data": raw is not None}
         for kind in OUTPUT_KINDS:
             out = self.read_json(number, kind)
             if out is None:

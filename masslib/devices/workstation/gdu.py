@@ -27,13 +27,47 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from enum import IntEnum
 from typing import Protocol
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from masslib.devices.workstation import gdu_screen as scr
+from masslib.units import IN_PER_FT
 
-DC1, DC3, ETX, STX, BS, CR, CAN, BEL = 0x11, 0x13, 0x03, 0x02, 0x08, 0x0D, 0x18, 0x07
+
+class Key(IntEnum):
+    """GDU key bytes (Tables 5-3 and 5-4, device notes §3.4); members are ``int``."""
+
+    STX = 0x02  # ^B: start a special command line (Table 5-4)
+    ETX = 0x03  # ^C: end the display, end paging
+    BEL = 0x07  # the bell the GDU rings for a wrong key (never acted on as input)
+    BS = 0x08  # back space in a special line
+    CR = 0x0D  # ends a special line (the report's code for CR is a misprint)
+    DC1 = 0x11  # ^Q: resume
+    DC3 = 0x13  # ^S: freeze
+    CAN = 0x18  # cancels a special line
+    ONE = 0x31  # "1": vehicle 1, magnification 1
+    TWO = 0x32  # "2"
+    FOUR = 0x34  # "4": magnification 4
+    ALPHANUMERIC = 0x41  # "A"
+    GRAPHIC = 0x47  # "G"
+    IMPACT_FIXED = 0x4F  # "O": impact point fixed
+    VEHICLE_FIXED = 0x56  # "V" + 1/2 (Table 5-3 prints 57h, which is "W")
+    MAGNIFY = 0x58  # "X" + 1/2/4
+
+
+#: The control keys as one-byte strings, for typing: ``gdu.keys(STX + b"PO" + CR)``.
+STX, ETX, BS, CR, CAN, DC1, DC3 = (
+    bytes([k]) for k in (Key.STX, Key.ETX, Key.BS, Key.CR, Key.CAN, Key.DC1, Key.DC3)
+)
+#: Printable ASCII: typed into a special line or passed to the host.
+_PRINTABLE = range(ord(" "), ord("~") + 1)
+#: Lower-case letters fold to upper case (device notes §3.4).
+_LOWER = range(ord("a"), ord("z") + 1)
+_CASE_OFFSET = ord("a") - ord("A")
+
 K_PX_PER_UNIT = 256 / 2000
 BANNER = ["MASS WORKBOOK GDU (EMULATED)", "MASS O.S. CONSOLE READY", ""]
 DATA_PAGE_LINES = 14
@@ -166,7 +200,7 @@ class Playback:
             **cat,
         )
 
-    def to_units(self, x_ft, y_ft):
+    def to_units(self, x_ft: ArrayLike, y_ft: ArrayLike) -> tuple[np.ndarray, np.ndarray]:
         """Scene ft relative to the impact point → image units U, V."""
         k = self.units_per_ft
         return (np.asarray(x_ft) + self.impact_ft[0]) * k, (
@@ -174,9 +208,17 @@ class Playback:
         ) * k
 
 
-def vehicle_corners_ft(front_in, rear_in, width_in, x_ft, y_ft, heading_deg) -> np.ndarray:
+def vehicle_corners_ft(
+    front_in: float,
+    rear_in: float,
+    width_in: float,
+    x_ft: float,
+    y_ft: float,
+    heading_deg: float,
+) -> np.ndarray:
     """Body corners (4, 2) in scene ft: (+f, ±w/2), (−r, ±w/2) rotated by ψ."""
-    f, r, w = front_in / 12.0, rear_in / 12.0, width_in / 24.0
+    f, r = front_in / IN_PER_FT, rear_in / IN_PER_FT
+    w = width_in / (2 * IN_PER_FT)
     local = np.array([[f, w], [f, -w], [-r, -w], [-r, w]])
     c, s = math.cos(math.radians(heading_deg)), math.sin(math.radians(heading_deg))
     return np.column_stack(
@@ -184,7 +226,9 @@ def vehicle_corners_ft(front_in, rear_in, width_in, x_ft, y_ft, heading_deg) -> 
     )
 
 
-def to_screen(u, v, cu, cv, mag):
+def to_screen(
+    u: ArrayLike, v: ArrayLike, cu: float, cv: float, mag: int
+) -> tuple[np.ndarray, np.ndarray]:
     """Image units → integer pixels (device notes §3.3, course-defined)."""
     px = np.floor((np.asarray(u, float) - cu) * K_PX_PER_UNIT * mag).astype(np.int64) + 128
     py = 191 - (np.floor((np.asarray(v, float) - cv) * K_PX_PER_UNIT * mag).astype(np.int64) + 96)
@@ -217,7 +261,7 @@ class GDU:
         for a display half as high as wide (course option, device notes §3.3).
     """
 
-    source: object = None
+    source: DisplaySource | None = None
     css: int = 0
     report_2to1: bool = False
     state: str = "CONSOLE"
@@ -248,7 +292,7 @@ class GDU:
         self.bells += 1
 
     # ------------------------------------------------------------------ keys
-    def keys(self, data) -> None:
+    def keys(self, data: bytes | str) -> None:
         """Feed key bytes (``bytes`` or ``str``; lower case folds to upper)."""
         if isinstance(data, str):
             data = data.encode("latin-1")
@@ -257,60 +301,60 @@ class GDU:
 
     def key(self, b: int) -> None:
         """Act on one key byte (device notes §3.4)."""
-        if 0x61 <= b <= 0x7A:
-            b -= 0x20
+        if b in _LOWER:
+            b -= _CASE_OFFSET
         st = self.state
         if st == "SPECIAL":
             self._special_key(b)
         elif st == "PAGING":
-            if b == ETX:
+            if b == Key.ETX:
                 self._end_paging()
             else:
                 self._next_page()
         elif st in ("SHOW", "WAIT_V", "WAIT_X"):
             self._show_key(b)
         else:  # CONSOLE
-            if b == STX:
+            if b == Key.STX:
                 self._begin_special("CONSOLE")
-            elif b == ETX:
+            elif b == Key.ETX:
                 self.terminate()
-            elif 0x20 <= b <= 0x7E or b == CR:
+            elif b in _PRINTABLE or b == Key.CR:
                 self.host_input.append(b)
 
     def _show_key(self, b: int) -> None:
         st = self.state
-        if b == DC3:
+        if b == Key.DC3:
             self.frozen = True
-        elif b == DC1:
+        elif b == Key.DC1:
             self.frozen = False
-        elif b == ETX:
+        elif b == Key.ETX:
             self.terminate()
             return
-        elif b == STX:
+        elif b == Key.STX:
             self._begin_special("SHOW")
             return
         elif st == "WAIT_V":
-            if b in (0x31, 0x32):
+            if b in (Key.ONE, Key.TWO):
                 self.view = "V" + chr(b)
             else:
                 self._bell()
                 return
         elif st == "WAIT_X":
-            if b in (0x31, 0x32, 0x34):
-                self.mag = b - 0x30
+            if b in (Key.ONE, Key.TWO, Key.FOUR):
+                self.mag = b - ord("0")
             else:
                 self._bell()
                 return
-        elif b == 0x4F:
+        elif b == Key.IMPACT_FIXED:
             self.view = "O"
-        elif b == 0x41:
+        elif b == Key.ALPHANUMERIC:
             self.alpha = True
-        elif b == 0x47:
+        elif b == Key.GRAPHIC:
             self.alpha = False
-        elif b == 0x56:
+        elif b == Key.VEHICLE_FIXED:
             self.state = "WAIT_V"
             return
-        elif b == 0x58:
+        elif b == Key.MAGNIFY:
             self.state = "WAIT_X"
             return
         self.state = "SHOW"
@@ -325,16 +369,16 @@ class GDU:
         self.state, self._ret, self._special = "SPECIAL", ret, ""
 
     def _special_key(self, b: int) -> None:
-        if b == CAN:
+        if b == Key.CAN:
             self.state = self._ret
-        elif b == STX:
+        elif b == Key.STX:
             self._special = ""
-        elif b == BS:
+        elif b == Key.BS:
             self._special = self._special[:-1]
-        elif b == CR:
+        elif b == Key.CR:
             line, self.state = self._special, self._ret
             self._run_special(line.replace(" ", ""))
-        elif 0x20 <= b <= 0x7E:
+        elif b in _PRINTABLE:
             if len(self._special) >= 8:
                 self._bell()
             else:
@@ -344,7 +388,7 @@ class GDU:
 
     def special(self, line: str) -> None:
         """Type STX, the line and CR (convenience for lessons and tests)."""
-        self.keys(bytes([STX]) + line.encode("ascii") + bytes([CR]))
+        self.keys(STX + line.encode("ascii") + CR)
 
     def _run_special(self, line: str) -> None:
         if line in ("PO", "PR", "E"):
@@ -369,9 +413,11 @@ class GDU:
                 self.text_screen = list(out["lines"])[: scr.TEXT_ROWS]
                 self.state = "CONSOLE"
         elif line == "D":
-            if self._need_file():
-                lines = self.source.data_file_lines(self.selected_file) or []
-                head = f"DATA FILE {self.selected_file:03d}"
+            selected = self._selected()
+            if selected is not None:
+                source, number = selected
+                lines = source.data_file_lines(number) or []
+                head = f"DATA FILE {number:03d}"
                 pages = [
                     [head, *lines[i : i + DATA_PAGE_LINES], PAGE_PROMPT]
                     for i in range(0, len(lines), DATA_PAGE_LINES)
@@ -380,19 +426,22 @@ class GDU:
         else:
             self.message("?CMD")
 
-    def _need_file(self) -> bool:
+    def _selected(self) -> tuple[DisplaySource, int] | None:
+        """The host and the selected file number, or None (with a message) if there is none."""
         if self.selected_file is None:
             self.message("NO FILE SELECTED")
-            return False
+            return None
         if self.source is None or not self.source.file_exists(self.selected_file):
             self.message(f"FILE {self.selected_file:03d} NOT FOUND")
-            return False
-        return True
+            return None
+        return self.source, self.selected_file
 
     def _load(self, kind: str) -> dict | None:
-        if not self._need_file():
+        selected = self._selected()
+        if selected is None:
             return None
-        out = self.source.load_output(self.selected_file, kind)
+        source, number = selected
+        out = source.load_output(number, kind)
         if out is None:
             self.message(
                 {
@@ -407,7 +456,7 @@ class GDU:
         if which == "E":
             pre = self._load("pre")
             post = self._load("post") if pre is not None else None
-            if post is None:
+            if pre is None or post is None:
                 return
             pb = Playback.combined(Playback.from_output(pre), Playback.from_output(post))
         else:
@@ -429,16 +478,25 @@ class GDU:
         self.state = "PAGING"
 
     def _next_page(self) -> None:
-        self._pages.index += 1
-        if self._pages.index >= len(self._pages.pages):
+        pages = self._pages
+        if pages is None:  # not paging: nothing to turn
+            return
+        pages.index += 1
+        if pages.index >= len(pages.pages):
             self._end_paging()
         else:
-            self.text_screen = self._pages.pages[self._pages.index]
+            self.text_screen = pages.pages[pages.index]
 
     def _end_paging(self) -> None:
         self._pages, self.text_screen, self.state = None, None, "CONSOLE"
 
     # ------------------------------------------------------------------ animation
+    def _shown(self) -> Playback:
+        """The playback on screen; the picture methods need one."""
+        if self.playback is None:
+            raise RuntimeError("no TRAJECT output is being displayed (type ^B PO first)")
+        return self.playback
+
     def step(self, n: int = 1) -> bool:
         """Advance the animation ``n`` steps unless frozen; False once at the end."""
         if self.playback is None or self.state not in ("SHOW", "WAIT_V", "WAIT_X", "SPECIAL"):
@@ -449,14 +507,14 @@ class GDU:
 
     def centre(self) -> tuple[float, float]:
         """Screen centre (cu, cv) in image units for the current mode."""
-        pb = self.playback
         if self.view in ("V1", "V2"):
+            pb = self._shown()
             i = int(self.view[1]) - 1
             u, v = pb.to_units(pb.x_ft[i, self.frame], pb.y_ft[i, self.frame])
             return float(u), float(v)
         if self.mag == 1:
             return (1000.0, 500.0) if self.report_2to1 else (1000.0, 750.0)
-        u, v = pb.to_units(0.0, 0.0)
+        u, v = self._shown().to_units(0.0, 0.0)
         return float(u), float(v)
 
     def _background(self, cu, cv):
@@ -464,7 +522,7 @@ class GDU:
         segs = self._bg_cache.get(key)
         if segs is None:
             parts = []
-            for poly in self.playback.background:
+            for poly in self._shown().background:
                 px, py = to_screen(poly[:, 0], poly[:, 1], cu, cv, self.mag)
                 parts.append(scr.polyline_segments(np.column_stack([px, py])))
             segs = np.vstack(parts) if parts else np.zeros((0, 4), np.int64)
@@ -474,7 +532,7 @@ class GDU:
 
     def graphic_pixels(self) -> np.ndarray:
         """The graphic picture of the current step: background | vehicles | marker."""
-        pb = self.playback
+        pb = self._shown()
         cu, cv = self.centre()
         canvas = scr.Canvas()
         canvas.draw_segments(self._background(cu, cv))
@@ -492,8 +550,8 @@ class GDU:
             px, py = to_screen(u, v, cu, cv, self.mag)
             fg.append(scr.polyline_segments(np.column_stack([px, py]), closed=True))
         iu, iv = pb.to_units(0.0, 0.0)
-        ix, iy = to_screen(iu, iv, cu, cv, self.mag)
-        ix, iy = int(ix), int(iy)
+        sx, sy = to_screen(iu, iv, cu, cv, self.mag)
+        ix, iy = int(sx), int(sy)
         fg.append(np.array([[ix - 2, iy, ix + 2, iy], [ix, iy - 2, ix, iy + 2]]))
         canvas.draw_segments(np.vstack(fg))
         if self.report_2to1 and self.mag == 1 and self.view == "O":
@@ -502,7 +560,7 @@ class GDU:
 
     def alpha_lines(self) -> list[str]:
         """Alphanumeric mode: one 32-column line per vehicle per step."""
-        pb, j = self.playback, self.frame
+        pb, j = self._shown(), self.frame
         head = f"F{pb.file_no:03d} {pb.kind.upper()[:4]} T={pb.t_s[j]:6.2f}S"
         lines = [head[:32], "V MPH   YAW D/S  ACC F/S2 YAWACC"]
         for k in range(max(0, j - 6), j + 1):

@@ -24,8 +24,10 @@ from __future__ import annotations
 
 import struct
 import zlib
+from typing import Sequence
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 WIDTH, HEIGHT = 256, 192
 ROW_BYTES = WIDTH // 8
@@ -62,7 +64,7 @@ def bresenham(x0: int, y0: int, x1: int, y1: int) -> list[tuple[int, int]]:
             y += sy
 
 
-def segment_pixels(segments) -> tuple[np.ndarray, np.ndarray]:
+def segment_pixels(segments: ArrayLike) -> tuple[np.ndarray, np.ndarray]:
     """All pixels of many segments at once, identical to :func:`bresenham`.
 
     Parameters
@@ -97,7 +99,7 @@ def segment_pixels(segments) -> tuple[np.ndarray, np.ndarray]:
     return x0[seg] + sx[seg] * step_x, y0[seg] + sy[seg] * step_y
 
 
-def polyline_segments(points, closed: bool = False) -> np.ndarray:
+def polyline_segments(points: ArrayLike, closed: bool = False) -> np.ndarray:
     """Segments (n, 4) joining consecutive integer points."""
     p = np.asarray(points, dtype=np.int64).reshape(-1, 2)
     if closed and len(p) > 1:
@@ -169,7 +171,7 @@ class Framebuffer:
         return png_1bit(rows, rows.shape[1] * 8, (BLACK, fg))
 
 
-def png_1bit(rows: np.ndarray, width: int, palette) -> bytes:
+def png_1bit(rows: np.ndarray, width: int, palette: Sequence[Sequence[int]]) -> bytes:
     """Minimal PNG writer for packed 1-bit rows (colour type 3, palette)."""
     h = rows.shape[0]
     raw = np.hstack([np.zeros((h, 1), np.uint8), rows.astype(np.uint8)]).tobytes()
@@ -199,7 +201,7 @@ class Canvas:
     def __init__(self, pix: np.ndarray | None = None):
         self.pix = np.zeros((HEIGHT, WIDTH), bool) if pix is None else pix
 
-    def draw_segments(self, segments, op: str = "set") -> None:
+    def draw_segments(self, segments: ArrayLike, op: str = "set") -> None:
         """Draw segments; ``op="xor"`` toggles each distinct pixel once."""
         xs, ys = segment_pixels(segments)
         ok = (xs >= 0) & (xs < WIDTH) & (ys >= 0) & (ys < HEIGHT)
@@ -294,7 +296,7 @@ def _build_font() -> np.ndarray:
 FONT = _build_font()
 
 
-def text_pixels(lines) -> np.ndarray:
+def text_pixels(lines: Sequence[str]) -> np.ndarray:
     """Render up to 16 lines of up to 32 characters into a (192, 256) picture."""
     codes = np.full((TEXT_ROWS, TEXT_COLS), 32, np.int64)
     for r, line in enumerate(list(lines)[:TEXT_ROWS]):

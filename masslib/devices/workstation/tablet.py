@@ -23,9 +23,70 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import NamedTuple
+from enum import IntEnum
+from typing import NamedTuple, Union
 
 import numpy as np
+
+
+class Cmd(IntEnum):
+    """Table 5-1 command bytes by name (plus the course-defined 2Ch and 3Fh).
+
+    The hex values are written here once; the menu layout, the controller,
+    the MASS O.S. and its data file use these names.  Members are ``int``.
+    Also importable as ``tablet_controller.Cmd``.
+    """
+
+    OLD_FILE = 0x44
+    NEW_FILE = 0x43
+    DELETE_FILE = 0x42
+    SAVE_FILE = 0x41
+    LIBRARY = 0x40
+    PRE_CRASH_MODE = 0x3E
+    POST_CRASH_MODE = 0x3D
+    EXECUTE_PRE_CRASH = 0x3B
+    EXECUTE_CRASH = 0x3A
+    EXECUTE_POST_CRASH = 0x39
+    TERMINATE = 0x3F
+    IMAGE_AREA = 0x35
+    SCALE = 0x34
+    N_VEHICLES = 0x32
+    INITIAL_TIME = 0x31
+    FINAL_TIME = 0x30
+    TIME_STEP = 0x2F
+    BACKGROUND_POINT = 0x2D
+    END_POLYLINE = 0x2C
+    CG_TO_FRONT_AXLE = 0x28
+    CG_TO_REAR_AXLE = 0x27
+    TREAD = 0x26
+    MASS = 0x25
+    CG_TO_FRONT_BUMPER = 0x24
+    CG_TO_REAR_BUMPER = 0x23
+    WIDTH = 0x22
+    IMPACT_POINT = 0x20
+    INITIAL_POSITION = 0x1F
+    INITIAL_DIRECTION = 0x1E
+    INITIAL_VELOCITY_DIRECTION = 0x1D
+    INITIAL_VELOCITY = 0x1C
+    INITIAL_YAW_RATE = 0x1B
+    FINAL_POSITION = 0x19
+    FINAL_DIRECTION = 0x18
+    N_STEER_ZONES = 0x14
+    STEER_BOUNDARY = 0x13
+    TRACTIVE_BOUNDARY = 0x0B
+    FRICTION_BOUNDARY = 0x0A
+    REAR_STEER = 0x12
+    FRONT_STEER = 0x11
+    N_TRACTIVE_ZONES = 0x0F
+    TRACTIVE_EFFORT = 0x0D
+    N_FRICTION_ZONES = 0x0E
+    FRICTION = 0x09
+    VELOCITY_CORRECTION = 0x08
+    CORNERING_STIFFNESS = 0x07
+
+
+#: A menu cell: a Table 5-1 command byte or the name of a local cell ("ENTER", "VEH1" …).
+Cell = Union[int, str]
 
 #: Tablet resolution, inches per count (course-defined: 200 lines/in).
 IN_PER_COUNT = 0.005
@@ -43,58 +104,58 @@ MENU_CELL_IN = 1.0
 MENU_GAP_IN = 0.1
 
 #: Menu rows, bottom (row 0) to top (row 3); device notes §1.1 (course-defined).
-#: Integers are Table 5-1 command bytes, strings are local cells.
+#: :class:`Cmd` members are Table 5-1 command bytes, strings are local cells.
 MENU_ROWS = (
     (
-        0x1F,
-        0x1E,
-        0x1D,
-        0x1C,
-        0x1B,
-        0x19,
-        0x18,
-        0x14,
-        0x13,
-        0x0B,
-        0x0A,
-        0x12,
-        0x11,
-        0x0F,
-        0x0D,
-        0x0E,
-        0x09,
-        0x08,
-        0x07,
+        Cmd.INITIAL_POSITION,
+        Cmd.INITIAL_DIRECTION,
+        Cmd.INITIAL_VELOCITY_DIRECTION,
+        Cmd.INITIAL_VELOCITY,
+        Cmd.INITIAL_YAW_RATE,
+        Cmd.FINAL_POSITION,
+        Cmd.FINAL_DIRECTION,
+        Cmd.N_STEER_ZONES,
+        Cmd.STEER_BOUNDARY,
+        Cmd.TRACTIVE_BOUNDARY,
+        Cmd.FRICTION_BOUNDARY,
+        Cmd.REAR_STEER,
+        Cmd.FRONT_STEER,
+        Cmd.N_TRACTIVE_ZONES,
+        Cmd.TRACTIVE_EFFORT,
+        Cmd.N_FRICTION_ZONES,
+        Cmd.FRICTION,
+        Cmd.VELOCITY_CORRECTION,
+        Cmd.CORNERING_STIFFNESS,
     ),
     (
-        0x35,
-        0x34,
-        0x32,
-        0x31,
-        0x30,
-        0x2F,
-        0x2D,
+        Cmd.IMAGE_AREA,
+        Cmd.SCALE,
+        Cmd.N_VEHICLES,
+        Cmd.INITIAL_TIME,
+        Cmd.FINAL_TIME,
+        Cmd.TIME_STEP,
+        Cmd.BACKGROUND_POINT,
         "TERM-BG",
-        0x28,
-        0x27,
-        0x26,
-        0x25,
-        0x24,
-        0x23,
-        0x22,
-        0x20,
+        Cmd.CG_TO_FRONT_AXLE,
+        Cmd.CG_TO_REAR_AXLE,
+        Cmd.TREAD,
+        Cmd.MASS,
+        Cmd.CG_TO_FRONT_BUMPER,
+        Cmd.CG_TO_REAR_BUMPER,
+        Cmd.WIDTH,
+        Cmd.IMPACT_POINT,
     ),
     (
-        0x44,
-        0x43,
-        0x42,
-        0x41,
-        0x40,
-        0x3E,
-        0x3D,
-        0x3B,
-        0x3A,
-        0x39,
+        Cmd.OLD_FILE,
+        Cmd.NEW_FILE,
+        Cmd.DELETE_FILE,
+        Cmd.SAVE_FILE,
+        Cmd.LIBRARY,
+        Cmd.PRE_CRASH_MODE,
+        Cmd.POST_CRASH_MODE,
+        Cmd.EXECUTE_PRE_CRASH,
+        Cmd.EXECUTE_CRASH,
+        Cmd.EXECUTE_POST_CRASH,
         "TERM-EXEC",
         "VEH1",
         "VEH2",
@@ -105,63 +166,65 @@ MENU_ROWS = (
 )
 
 #: Short labels for the menu cells (for drawings and widgets).
-CELL_LABELS = {
-    0x44: "OLD",
-    0x43: "NEW",
-    0x42: "DEL",
-    0x41: "SAVE",
-    0x40: "LIB",
-    0x3E: "PRE",
-    0x3D: "POST",
-    0x3B: "X-PRE",
-    0x3A: "X-CRASH",
-    0x39: "X-POST",
-    0x35: "AREA",
-    0x34: "SCALE",
-    0x32: "NVEH",
-    0x31: "T0",
-    0x30: "T1",
-    0x2F: "DT",
-    0x2D: "BG",
-    0x28: "A",
-    0x27: "B",
-    0x26: "TREAD",
-    0x25: "MASS",
-    0x24: "FBUMP",
-    0x23: "RBUMP",
-    0x22: "WIDTH",
-    0x20: "IMPACT",
-    0x1F: "POS0",
-    0x1E: "DIR0",
-    0x1D: "VDIR0",
-    0x1C: "V0",
-    0x1B: "YAW0",
-    0x19: "POS1",
-    0x18: "DIR1",
-    0x14: "NSTZ",
-    0x13: "STBND",
-    0x0B: "TEBND",
-    0x0A: "MUBND",
-    0x12: "RSTEER",
-    0x11: "STEER",
-    0x0F: "NTEZ",
-    0x0D: "TRACT",
-    0x0E: "NMUZ",
-    0x09: "MU",
-    0x08: "CMU",
-    0x07: "CSTIF",
+CELL_LABELS: dict[int, str] = {
+    Cmd.OLD_FILE: "OLD",
+    Cmd.NEW_FILE: "NEW",
+    Cmd.DELETE_FILE: "DEL",
+    Cmd.SAVE_FILE: "SAVE",
+    Cmd.LIBRARY: "LIB",
+    Cmd.PRE_CRASH_MODE: "PRE",
+    Cmd.POST_CRASH_MODE: "POST",
+    Cmd.EXECUTE_PRE_CRASH: "X-PRE",
+    Cmd.EXECUTE_CRASH: "X-CRASH",
+    Cmd.EXECUTE_POST_CRASH: "X-POST",
+    Cmd.IMAGE_AREA: "AREA",
+    Cmd.SCALE: "SCALE",
+    Cmd.N_VEHICLES: "NVEH",
+    Cmd.INITIAL_TIME: "T0",
+    Cmd.FINAL_TIME: "T1",
+    Cmd.TIME_STEP: "DT",
+    Cmd.BACKGROUND_POINT: "BG",
+    Cmd.CG_TO_FRONT_AXLE: "A",
+    Cmd.CG_TO_REAR_AXLE: "B",
+    Cmd.TREAD: "TREAD",
+    Cmd.MASS: "MASS",
+    Cmd.CG_TO_FRONT_BUMPER: "FBUMP",
+    Cmd.CG_TO_REAR_BUMPER: "RBUMP",
+    Cmd.WIDTH: "WIDTH",
+    Cmd.IMPACT_POINT: "IMPACT",
+    Cmd.INITIAL_POSITION: "POS0",
+    Cmd.INITIAL_DIRECTION: "DIR0",
+    Cmd.INITIAL_VELOCITY_DIRECTION: "VDIR0",
+    Cmd.INITIAL_VELOCITY: "V0",
+    Cmd.INITIAL_YAW_RATE: "YAW0",
+    Cmd.FINAL_POSITION: "POS1",
+    Cmd.FINAL_DIRECTION: "DIR1",
+    Cmd.N_STEER_ZONES: "NSTZ",
+    Cmd.STEER_BOUNDARY: "STBND",
+    Cmd.TRACTIVE_BOUNDARY: "TEBND",
+    Cmd.FRICTION_BOUNDARY: "MUBND",
+    Cmd.REAR_STEER: "RSTEER",
+    Cmd.FRONT_STEER: "STEER",
+    Cmd.N_TRACTIVE_ZONES: "NTEZ",
+    Cmd.TRACTIVE_EFFORT: "TRACT",
+    Cmd.N_FRICTION_ZONES: "NMUZ",
+    Cmd.FRICTION: "MU",
+    Cmd.VELOCITY_CORRECTION: "CMU",
+    Cmd.CORNERING_STIFFNESS: "CSTIF",
 }
 
 #: Where each cell lives: name -> (column, row).
-CELL_POSITIONS = {cell: (c, r) for r, row in enumerate(MENU_ROWS) for c, cell in enumerate(row)}
+CELL_POSITIONS: dict[Cell, tuple[int, int]] = {
+    cell: (c, r) for r, row in enumerate(MENU_ROWS) for c, cell in enumerate(row)
+}
 
 
-def cell_label(cell) -> str:
+def cell_label(cell: Cell) -> str:
     """Printable label of a menu cell (command byte or local cell name)."""
     return CELL_LABELS.get(cell, str(cell)) if isinstance(cell, int) else cell
 
 
-def cell_centre_in(cell) -> tuple[float, float]:
+def cell_centre_in(cell: Cell) -> tuple[float, float]:
     """Centre of a menu cell in tablet inches (for scripted picks)."""
     try:
         c, r = CELL_POSITIONS[cell]
@@ -334,6 +397,6 @@ class Tablet:
             y = int(min(max(y + dy, 0), MAX_COUNT))
         return PointReport(x, y, 1)
 
-    def press_cell(self, cell) -> PointReport:
+    def press_cell(self, cell: Cell) -> PointReport:
         """Press the centre of a menu cell."""
         return self.press(*cell_centre_in(cell))

@@ -26,9 +26,12 @@ from __future__ import annotations
 import math
 import struct
 from dataclasses import dataclass, field
-from typing import Callable, NamedTuple
+from typing import Callable, NamedTuple, Sequence, TypeVar
 
 from masslib.devices.workstation import tablet as tb
+from masslib.devices.workstation.tablet import Cmd
+
+T = TypeVar("T")
 
 I16 = (-32768, 32767)
 U8 = (0, 255)
@@ -63,7 +66,7 @@ class CommandSpec:
 
 
 def _spec(code, name, kind, prefix="", n=0, fmt="i16", rng=I16, unit=""):
-    return CommandSpec(code, name, kind, prefix, n, fmt, rng[0], rng[1], unit)
+    return CommandSpec(int(code), name, kind, prefix, n, fmt, rng[0], rng[1], unit)
 
 
 _FILE = (0, 255)
@@ -72,57 +75,146 @@ _ONE_TWO = (1, 2)
 COMMANDS: dict[int, CommandSpec] = {
     s.code: s
     for s in (
-        _spec(0x44, "old file", "num", "", 1, "u8", _FILE, "file"),
-        _spec(0x43, "new file", "num", "", 1, "u8", _FILE, "file"),
-        _spec(0x42, "delete file", "num", "", 1, "u8", _FILE, "file"),
-        _spec(0x41, "save file", "num", "", 1, "u8", _FILE, "file"),
-        _spec(0x40, "display file library", "num", "", 1, "u8", _FILE, "(unused)"),
-        _spec(0x3E, "pre-crash mode", "none"),
-        _spec(0x3D, "post-crash mode", "none"),
-        _spec(0x3B, "execute pre-crash", "none"),
-        _spec(0x3A, "execute crash", "none"),
-        _spec(0x39, "execute post-crash", "none"),
-        _spec(0x3F, "terminate execution (course-defined code)", "none"),
-        _spec(0x35, "image area A", "area", "", 1, "u8", (1, 22), "in"),
-        _spec(0x34, "scale", "num", "", 1, "u8", (1, 255), "ft/in"),
-        _spec(0x32, "number of vehicles", "num", "", 1, "i16", _ONE_TWO, "-"),
-        _spec(0x31, "initial time", "num", "", 1, "i16", I16, "s x 1000"),
-        _spec(0x30, "final time", "num", "", 1, "i16", I16, "s x 1000"),
-        _spec(0x2F, "integration time step", "num", "", 1, "i16", I16, "s x 1000"),
-        _spec(0x2D, "background point", "bg", "", 2, "i16", (0, 2000), "X*2000/A"),
-        _spec(0x2C, "end of background polyline (course-defined code)", "none"),
-        _spec(0x28, "c.g. to front axle", "num", "v", 1, "i16", I16, "in x 10"),
-        _spec(0x27, "c.g. to rear axle", "num", "v", 1, "i16", I16, "in x 10"),
-        _spec(0x26, "tread width", "num", "v", 1, "i16", I16, "in x 10"),
-        _spec(0x25, "vehicle mass", "num", "v", 1, "i16", I16, "lbf s^2/in x 100"),
-        _spec(0x24, "c.g. to front bumper", "num", "v", 1, "i16", I16, "in x 10"),
-        _spec(0x23, "c.g. to rear bumper", "num", "v", 1, "i16", I16, "in x 10"),
-        _spec(0x22, "vehicle width", "num", "v", 1, "i16", I16, "in x 10"),
-        _spec(0x20, "impact point", "point", "", 2, "i16", I16, "ft x 100 from tablet origin"),
-        _spec(0x1F, "initial position", "point", "v", 2, "i16", I16, "ft x 100"),
-        _spec(0x1E, "initial direction", "dir", "v", 1, "i16", I16, "deg"),
-        _spec(0x1D, "initial velocity direction", "dir", "v", 1, "i16", I16, "deg"),
-        _spec(0x1C, "initial velocity", "num", "v", 1, "i16", I16, "mph x 10"),
-        _spec(0x1B, "initial angular velocity", "num", "v", 1, "i16", I16, "deg/s x 10"),
-        _spec(0x19, "final position", "point", "v", 2, "i16", I16, "ft x 100"),
-        _spec(0x18, "final direction", "dir", "v", 1, "i16", I16, "deg"),
-        _spec(0x14, "number of steering zones", "num", "v", 1, "u8", _ONE_TWO, "-"),
-        _spec(0x13, "steering zone boundary", "boundary", "vz", 4, "i16", I16, "ft x 100"),
-        _spec(0x0B, "tractive zone boundary", "boundary", "vz", 4, "i16", I16, "ft x 100"),
-        _spec(0x0A, "friction zone boundary", "boundary", "vz", 4, "i16", I16, "ft x 100"),
-        _spec(0x12, "rear steering angle", "num", "vz", 1, "i16", I16, "deg"),
-        _spec(0x11, "front steering angle per tire", "num", "vz", 4, "i16", I16, "deg"),
-        _spec(0x0F, "number of tractive effort zones", "num", "v", 1, "u8", _ONE_TWO, "-"),
-        _spec(0x0D, "tractive effort per tire", "num", "vz", 4, "i16", I16, "% x 10"),
-        _spec(0x0E, "number of friction zones", "num", "v", 1, "u8", _ONE_TWO, "-"),
-        _spec(0x09, "friction coefficient per tire", "num", "vz", 4, "i16", I16, "x 100"),
-        _spec(0x08, "velocity correction factor", "num", "vz", 1, "i16", I16, "s/in x 1e5"),
-        _spec(0x07, "cornering stiffness per tire", "num", "vz", 4, "i16", I16, "lbf/deg x 100"),
+        _spec(Cmd.OLD_FILE, "old file", "num", "", 1, "u8", _FILE, "file"),
+        _spec(Cmd.NEW_FILE, "new file", "num", "", 1, "u8", _FILE, "file"),
+        _spec(Cmd.DELETE_FILE, "delete file", "num", "", 1, "u8", _FILE, "file"),
+        _spec(Cmd.SAVE_FILE, "save file", "num", "", 1, "u8", _FILE, "file"),
+        _spec(Cmd.LIBRARY, "display file library", "num", "", 1, "u8", _FILE, "(unused)"),
+        _spec(Cmd.PRE_CRASH_MODE, "pre-crash mode", "none"),
+        _spec(Cmd.POST_CRASH_MODE, "post-crash mode", "none"),
+        _spec(Cmd.EXECUTE_PRE_CRASH, "execute pre-crash", "none"),
+        _spec(Cmd.EXECUTE_CRASH, "execute crash", "none"),
+        _spec(Cmd.EXECUTE_POST_CRASH, "execute post-crash", "none"),
+        _spec(Cmd.TERMINATE, "terminate execution (course-defined code)", "none"),
+        _spec(Cmd.IMAGE_AREA, "image area A", "area", "", 1, "u8", (1, 22), "in"),
+        _spec(Cmd.SCALE, "scale", "num", "", 1, "u8", (1, 255), "ft/in"),
+        _spec(Cmd.N_VEHICLES, "number of vehicles", "num", "", 1, "i16", _ONE_TWO, "-"),
+        _spec(Cmd.INITIAL_TIME, "initial time", "num", "", 1, "i16", I16, "s x 1000"),
+        _spec(Cmd.FINAL_TIME, "final time", "num", "", 1, "i16", I16, "s x 1000"),
+        _spec(Cmd.TIME_STEP, "integration time step", "num", "", 1, "i16", I16, "s x 1000"),
+        _spec(Cmd.BACKGROUND_POINT, "background point", "bg", "", 2, "i16", (0, 2000), "X*2000/A"),
+        _spec(Cmd.END_POLYLINE, "end of background polyline (course-defined code)", "none"),
+        _spec(Cmd.CG_TO_FRONT_AXLE, "c.g. to front axle", "num", "v", 1, "i16", I16, "in x 10"),
+        _spec(Cmd.CG_TO_REAR_AXLE, "c.g. to rear axle", "num", "v", 1, "i16", I16, "in x 10"),
+        _spec(Cmd.TREAD, "tread width", "num", "v", 1, "i16", I16, "in x 10"),
+        _spec(Cmd.MASS, "vehicle mass", "num", "v", 1, "i16", I16, "lbf s^2/in x 100"),
+        _spec(Cmd.CG_TO_FRONT_BUMPER, "c.g. to front bumper", "num", "v", 1, "i16", I16, "in x 10"),
+        _spec(Cmd.CG_TO_REAR_BUMPER, "c.g. to rear bumper", "num", "v", 1, "i16", I16, "in x 10"),
+        _spec(Cmd.WIDTH, "vehicle width", "num", "v", 1, "i16", I16, "in x 10"),
+        _spec(
+            Cmd.IMPACT_POINT,
+            "impact point",
+            "point",
+            "",
+            2,
+            "i16",
+            I16,
+            "ft x 100 from tablet origin",
+        ),
+        _spec(Cmd.INITIAL_POSITION, "initial position", "point", "v", 2, "i16", I16, "ft x 100"),
+        _spec(Cmd.INITIAL_DIRECTION, "initial direction", "dir", "v", 1, "i16", I16, "deg"),
+        _spec(
+            Cmd.INITIAL_VELOCITY_DIRECTION,
+            "initial velocity direction",
+            "dir",
+            "v",
+            1,
+            "i16",
+            I16,
+            "deg",
+        ),
+        _spec(Cmd.INITIAL_VELOCITY, "initial velocity", "num", "v", 1, "i16", I16, "mph x 10"),
+        _spec(
+            Cmd.INITIAL_YAW_RATE,
+            "initial angular velocity",
+            "num",
+            "v",
+            1,
+            "i16",
+            I16,
+            "deg/s x 10",
+        ),
+        _spec(Cmd.FINAL_POSITION, "final position", "point", "v", 2, "i16", I16, "ft x 100"),
+        _spec(Cmd.FINAL_DIRECTION, "final direction", "dir", "v", 1, "i16", I16, "deg"),
+        _spec(Cmd.N_STEER_ZONES, "number of steering zones", "num", "v", 1, "u8", _ONE_TWO, "-"),
+        _spec(
+            Cmd.STEER_BOUNDARY,
+            "steering zone boundary",
+            "boundary",
+            "vz",
+            4,
+            "i16",
+            I16,
+            "ft x 100",
+        ),
+        _spec(
+            Cmd.TRACTIVE_BOUNDARY,
+            "tractive zone boundary",
+            "boundary",
+            "vz",
+            4,
+            "i16",
+            I16,
+            "ft x 100",
+        ),
+        _spec(
+            Cmd.FRICTION_BOUNDARY,
+            "friction zone boundary",
+            "boundary",
+            "vz",
+            4,
+            "i16",
+            I16,
+            "ft x 100",
+        ),
+        _spec(Cmd.REAR_STEER, "rear steering angle", "num", "vz", 1, "i16", I16, "deg"),
+        _spec(Cmd.FRONT_STEER, "front steering angle per tire", "num", "vz", 4, "i16", I16, "deg"),
+        _spec(
+            Cmd.N_TRACTIVE_ZONES,
+            "number of tractive effort zones",
+            "num",
+            "v",
+            1,
+            "u8",
+            _ONE_TWO,
+            "-",
+        ),
+        _spec(
+            Cmd.TRACTIVE_EFFORT, "tractive effort per tire", "num", "vz", 4, "i16", I16, "% x 10"
+        ),
+        _spec(Cmd.N_FRICTION_ZONES, "number of friction zones", "num", "v", 1, "u8", _ONE_TWO, "-"),
+        _spec(Cmd.FRICTION, "friction coefficient per tire", "num", "vz", 4, "i16", I16, "x 100"),
+        _spec(
+            Cmd.VELOCITY_CORRECTION,
+            "velocity correction factor",
+            "num",
+            "vz",
+            1,
+            "i16",
+            I16,
+            "s/in x 1e5",
+        ),
+        _spec(
+            Cmd.CORNERING_STIFFNESS,
+            "cornering stiffness per tire",
+            "num",
+            "vz",
+            4,
+            "i16",
+            I16,
+            "lbf/deg x 100",
+        ),
     )
 }
 
 #: Commands whose picks need A, scale and impact point (device notes §2.4).
-NEEDS_IMPACT = {0x1F, 0x19, 0x13, 0x0B, 0x0A}
+NEEDS_IMPACT = {
+    Cmd.INITIAL_POSITION,
+    Cmd.FINAL_POSITION,
+    Cmd.STEER_BOUNDARY,
+    Cmd.TRACTIVE_BOUNDARY,
+    Cmd.FRICTION_BOUNDARY,
+}
 #: Beep lengths in seconds (course-defined, device notes §2.4).
 BEEP_S = {"short": 0.05, "long": 0.5, "buzz": 1.5}
 #: Simulated time between two stylus presses, s (course-defined).
@@ -144,7 +236,7 @@ def round_half_away(x: float) -> int:
     return int(math.copysign(math.floor(abs(x) + 0.5), x))
 
 
-def pack_values(spec: CommandSpec, values, vehicle: int = 1, zone: int = 1) -> bytes:
+def pack_values(spec: CommandSpec, values: Sequence[int], vehicle: int = 1, zone: int = 1) -> bytes:
     """Build the packet for ``spec`` with its vehicle/zone prefix and values."""
     out = bytearray([spec.code])
     if "v" in spec.prefix:
@@ -174,6 +266,13 @@ def unpack_values(spec: CommandSpec, payload: bytes) -> tuple[int, int, list[int
 def hexbytes(packet: bytes) -> str:
     """``b'\\x28\\x01E\\x02'`` → ``"28 01 45 02"``."""
     return " ".join(f"{b:02X}" for b in packet)
+
+
+def _known(value: T | None, what: str) -> T:
+    """A prerequisite that :meth:`TabletController._missing_prerequisite` has checked."""
+    if value is None:
+        raise ValueError(f"{what} must be entered first")
+    return value
 
 
 @dataclass
@@ -233,6 +332,12 @@ class TabletController:
         self.state = "IDLE"
         self.pending: _Pending | None = None
 
+    def _collecting(self) -> _Pending:
+        """The command being collected; only called in a state that has one."""
+        if self.pending is None:  # a broken state machine, never a user error
+            raise RuntimeError(f"tablet controller in state {self.state} has no pending command")
+        return self.pending
+
     def _beep(self, kind: str) -> None:
         self.beeps.append(Beep(kind, BEEP_S[kind], self.t_s))
 
@@ -254,7 +359,7 @@ class TabletController:
         """Press the stylus at tablet inches (x_in, y_in)."""
         self.feed_report(self.tablet.press(x_in, y_in))
 
-    def press(self, cell) -> None:
+    def press(self, cell: tb.Cell) -> None:
         """Press a menu cell by its command byte or local name."""
         self.feed_report(self.tablet.press_cell(cell))
 
@@ -305,7 +410,7 @@ class TabletController:
             if st != "BG":
                 self._error("terminate background only ends background input")
                 return
-            self._send(bytes([0x2C]))
+            self._send(bytes([Cmd.END_POLYLINE]))
             self._beep("buzz")
             self.state, self.pending = "IDLE", None
             return
@@ -321,7 +426,7 @@ class TabletController:
             self.zone = int(cell[-1])
             self._beep("short")
             return
-        code = 0x3F if cell == "TERM-EXEC" else cell
+        code = Cmd.TERMINATE if cell == "TERM-EXEC" else cell
         spec = COMMANDS[code]
         missing = self._missing_prerequisite(code)
         if missing:
@@ -338,7 +443,7 @@ class TabletController:
         spec = COMMANDS[code]
         if spec.kind in ("point", "dir", "boundary", "bg") and self.image_area_in is None:
             return "image area (35h)"
-        if code == 0x20 and self.scale_ft_per_in is None:
+        if code == Cmd.IMPACT_POINT and self.scale_ft_per_in is None:
             return "scale (34h)"
         if code in NEEDS_IMPACT:
             if self.scale_ft_per_in is None:
@@ -348,7 +453,7 @@ class TabletController:
         return ""
 
     def _keypad(self, cell: str) -> None:
-        p = self.pending
+        p = self._collecting()
         if cell == "CLEAR":
             p.digits = ""
             self._beep("short")
@@ -376,19 +481,20 @@ class TabletController:
 
     # ------------------------------------------------------------------ graphic picks
     def _graphic(self, region: tb.Region) -> None:
-        st, p = self.state, self.pending
+        st = self.state
         if st == "IDLE":
             self._error("a pick on the drawing needs a command first")
             return
+        p = self._collecting()
         if st == "NUM":
             self._error(f"{p.spec.name} expects typed numbers, not a pick on the drawing")
             return
-        if region.kind == "margin" and p.spec.code != 0x35:
+        if region.kind == "margin" and p.spec.code != Cmd.IMAGE_AREA:
             self._error("the margin right of the drawing is only for the image-area corner")
             return
         x, y = region.x_in, region.y_in
         if st == "BG":
-            a = self.image_area_in
+            a = _known(self.image_area_in, "image area (35h)")
             u, v = round_half_away(x * 2000 / a), round_half_away(y * 2000 / a)
             if not (0 <= u <= 2000 and 0 <= v <= 2000):
                 self._error(
@@ -406,7 +512,8 @@ class TabletController:
             self._finish()
 
     def _finish(self) -> None:
-        p, self.state, self.pending = self.pending, "IDLE", None
+        p = self._collecting()
+        self.state, self.pending = "IDLE", None
         spec = p.spec
         try:
             values = self._convert(p) if spec.kind != "num" else p.values
@@ -422,11 +529,11 @@ class TabletController:
 
     def _convert(self, p: _Pending) -> list[int]:
         spec, pts = p.spec, p.points
-        if spec.code == 0x35:
+        if spec.code == Cmd.IMAGE_AREA:
             x, y = pts[0]
             return [int(math.ceil(max(x, y) - 1e-9))]
-        scale = self.scale_ft_per_in
-        if spec.code == 0x20:
+        scale = _known(self.scale_ft_per_in, "scale (34h)")
+        if spec.code == Cmd.IMPACT_POINT:
             x, y = pts[0]
             return [round_half_away(100 * x * scale), round_half_away(100 * y * scale)]
         if spec.kind in ("dir", "boundary"):
@@ -437,7 +544,7 @@ class TabletController:
                 )
             if spec.kind == "dir":
                 return [round_half_away(math.degrees(math.atan2(y2 - y1, x2 - x1)))]
-        xi, yi = self.impact_in
+        xi, yi = _known(self.impact_in, "impact point (20h)")
         out = []
         for x, y in pts:
             out += [
@@ -448,9 +555,9 @@ class TabletController:
 
     def _apply_local(self, code: int, values, p: _Pending) -> None:
         """The controller keeps A, scale and impact point for its conversions."""
-        if code == 0x35:
+        if code == Cmd.IMAGE_AREA:
             self.image_area_in = values[0]
-        elif code == 0x34:
+        elif code == Cmd.SCALE:
             self.scale_ft_per_in = values[0]
-        elif code == 0x20:
+        elif code == Cmd.IMPACT_POINT:
             self.impact_in = p.points[0]

@@ -22,13 +22,16 @@ ignored as the 4006 subset had none), and a GDU pixel (px, py) maps to
 
 from __future__ import annotations
 
+from typing import Iterable
+
 import numpy as np
+from numpy.typing import ArrayLike
 
 from masslib.devices.workstation import gdu as gdu_mod
 from masslib.devices.workstation import gdu_screen as scr
+from masslib.devices.workstation.gdu import Key
 
 GS, US, ESC, FF, BEL = 0x1D, 0x1F, 0x1B, 0x0C, 0x07
-DC1, DC3, ETX, STX = 0x11, 0x13, 0x03, 0x02
 TEK_W, TEK_H = 1024, 780
 
 
@@ -56,7 +59,7 @@ def encode_address(x: int, y: int, last: tuple | None = None) -> bytes:
     return bytes(out)
 
 
-def encode_polyline(points) -> bytes:
+def encode_polyline(points: np.ndarray | Iterable[tuple[int, int]]) -> bytes:
     """GS, a dark move to the first point, then draws to the others."""
     out, last = bytearray([GS]), None
     for x, y in points:
@@ -141,7 +144,7 @@ class TekTerminal:
         self.vectors += 1
 
 
-def gdu_to_tek(px, py):
+def gdu_to_tek(px: ArrayLike, py: ArrayLike) -> tuple[np.ndarray, np.ndarray]:
     """GDU pixel → Tektronix address (course-defined mapping)."""
     return 4 * np.asarray(px), 4 * (191 - np.asarray(py))
 
@@ -213,16 +216,16 @@ class TekInterpreter:
 
     def key(self, b: int) -> None:
         """Table 5-8 keys: ^S freeze, ^Q resume, ^C end, A, G (O, V, X ignored)."""
-        if b == DC3:
+        if b == Key.DC3:
             self.frozen = True
-        elif b == DC1:
+        elif b == Key.DC1:
             self.frozen = False
-        elif b == ETX:
+        elif b == Key.ETX:
             self.done = True
             self._send(bytes([US]) + b"\r\nEND OF DISPLAY\r\n")
-        elif b in (0x41, 0x61):
+        elif b in (Key.ALPHANUMERIC, ord("a")):
             self.alpha = True
-        elif b in (0x47, 0x67):
+        elif b in (Key.GRAPHIC, ord("g")):
             self.alpha = False
 
     def step(self) -> bool:

@@ -10,9 +10,13 @@ from __future__ import annotations
 import importlib
 import pkgutil
 import re
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:
+    from masslib.grading.spec import Exercise, Part
 
 _NAME = re.compile(r"^(ex\d\d)_[a-z0-9_]+$")
-_CACHE = {}
+_CACHE: dict = {}
 
 
 def registry() -> dict:
@@ -39,7 +43,7 @@ def module_names() -> list:
     return sorted(m.name for m in pkgutil.iter_modules(__path__) if _NAME.match(m.name))
 
 
-def exercise(exercise_id: str):
+def exercise(exercise_id: str) -> Exercise:
     """The :class:`~masslib.grading.spec.Exercise` with this id (``"ex05"``).
 
     Imports only that exercise's key, so a self-check in one notebook does
@@ -59,7 +63,7 @@ def exercise(exercise_id: str):
     return reg[exercise_id]
 
 
-def find_part(part_id: str):
+def find_part(part_id: str) -> tuple[Exercise, Part]:
     """(exercise, part) for a check id such as ``"ex05b"``."""
     m = re.match(r"^(ex\d\d)", part_id)
     if not m:

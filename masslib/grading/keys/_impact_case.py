@@ -11,16 +11,25 @@ from masslib.physics.vehicle import box_yaw_inertia
 from masslib.units import weight_to_mass
 
 
-def masses(d):
+def masses(d: dict) -> tuple[float, float]:
     return (weight_to_mass(d["weight_lbf"][0]), weight_to_mass(d["weight_lbf"][1]))
 
 
-def inertias(d):
+def inertias(d: dict) -> tuple[float, float]:
     m = masses(d)
-    return tuple(box_yaw_inertia(m[j], d["length_in"][j], d["width_in"][j]) for j in range(2))
+    return (
+        box_yaw_inertia(m[0], d["length_in"][0], d["width_in"][0]),
+        box_yaw_inertia(m[1], d["length_in"][1], d["width_in"][1]),
+    )
 
 
-def crash(d, *, post_speed_mph=None, weights_as_mass=False, heading_deg=None):
+def crash(
+    d: dict,
+    *,
+    post_speed_mph: tuple[float, float] | None = None,
+    weights_as_mass: bool = False,
+    heading_deg: tuple[float, float] | None = None,
+) -> impact.ImpactResult:
     """CRASH (masslib.physics.impact.solve_impact) for the case in ``d``."""
     m = tuple(d["weight_lbf"]) if weights_as_mass else masses(d)
     return impact.solve_impact(

@@ -11,7 +11,7 @@ import math
 
 from masslib.grading.spec import Exercise, Hint, Part
 from masslib.physics import tire
-from masslib.units import RAD_PER_DEG
+from masslib.units import IN_S_PER_MPH, RAD_PER_DEG
 
 DATA = {
     "vx_in_s": 580.0,
@@ -101,7 +101,12 @@ EXERCISE = Exercise(
                 Hint(
                     lambda d: (
                         d["mu"]
-                        * (1 + d["c_mu_s_per_in"] * math.hypot(d["vx_in_s"], d["vy_in_s"]) / 17.6)
+                        * (
+                            1
+                            + d["c_mu_s_per_in"]
+                            * math.hypot(d["vx_in_s"], d["vy_in_s"])
+                            / IN_S_PER_MPH
+                        )
                     ),
                     "C_μ is in s/in: use the wheel speed in in/s, not mph.",
                 ),

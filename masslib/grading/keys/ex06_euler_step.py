@@ -58,7 +58,7 @@ def _traj(key):
     )
 
 
-def traject(d):
+def traject(d: dict) -> trajectory.Trajectory:
     """The TRAJECT run of the case (cached)."""
     return _traj(tuple(sorted(d.items())))
 
@@ -185,8 +185,8 @@ EXERCISE = Exercise(
                     lambda d: float(traject(d).x_ft[1]), "Subtract your Euler x from TRAJECT's x."
                 ),
             ),
-            generic_hint="Run masslib.physics.trajectory.simulate with dt_s = 0.05 and t_end_s = 1.0, "
-            "read x_ft[1], and subtract your x1_ft. For constant deceleration "
+            generic_hint="Run masslib.physics.trajectory.simulate with dt_s = 0.05 and "
+            "t_end_s = 1.0, read x_ft[1], and subtract your x1_ft. For constant deceleration "
             "the difference is ½·a_x·Δt².",
         ),
     ),

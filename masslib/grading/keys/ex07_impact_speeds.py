@@ -7,7 +7,7 @@ rates 35 and −80 deg/s, no rotation before impact (Table 4-3).
 
 from masslib.grading.keys import _impact_case as case
 from masslib.grading.spec import Exercise, Hint, Part
-from masslib.units import G_IN_S2, RAD_PER_DEG
+from masslib.units import G_IN_S2, IN_PER_FT, IN_S_PER_MPH, RAD_PER_DEG
 
 DATA = dict(case.CASE, post_speed_mph=(26.0, 32.0), post_direction_deg=(20.0, 15.0))
 
@@ -39,7 +39,7 @@ EXERCISE = Exercise(
             hints=(
                 Hint(lambda d: case.crash(d, heading_deg=(95.0, 0.0)).impact_speed_mph[0], SWAPPED),
                 Hint(
-                    lambda d: _r(d).impact_speed_mph[0] * 17.6,
+                    lambda d: _r(d).impact_speed_mph[0] * IN_S_PER_MPH,
                     "That looks like in/s: convert to mph (÷ 17.6).",
                 ),
             ),
@@ -56,7 +56,7 @@ EXERCISE = Exercise(
             hints=(
                 Hint(lambda d: case.crash(d, heading_deg=(95.0, 0.0)).impact_speed_mph[1], SWAPPED),
                 Hint(
-                    lambda d: _r(d).impact_speed_mph[1] * 17.6,
+                    lambda d: _r(d).impact_speed_mph[1] * IN_S_PER_MPH,
                     "That looks like in/s: convert to mph (÷ 17.6).",
                 ),
             ),
@@ -75,11 +75,11 @@ EXERCISE = Exercise(
                     "weight in lbf.",
                 ),
                 Hint(
-                    lambda d: _r(d).impulse_lbf_s / 17.6,
+                    lambda d: _r(d).impulse_lbf_s / IN_S_PER_MPH,
                     "Work in in/s with mass in lbf·s²/in: your ΔV seems to be in mph.",
                 ),
                 Hint(
-                    lambda d: _r(d).impulse_lbf_s / 12.0,
+                    lambda d: _r(d).impulse_lbf_s / IN_PER_FT,
                     "Mass in lbf·s²/in goes with speeds in in/s, not ft/s.",
                 ),
             ),

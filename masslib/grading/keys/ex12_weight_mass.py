@@ -4,7 +4,15 @@ Case (invented): a pickup truck weighing 4260 lbf travelling at 45 mph.
 """
 
 from masslib.grading.spec import Exercise, Hint, Part
-from masslib.units import FT_S_PER_MPH, G_FT_S2, IN_S_PER_MPH, mph_to_in_s, weight_to_mass
+from masslib.units import (
+    FT_S_PER_MPH,
+    G_FT_S2,
+    G_IN_S2,
+    IN_LBF_PER_FT_LBF,
+    IN_S_PER_MPH,
+    mph_to_in_s,
+    weight_to_mass,
+)
 
 DATA = {"weight_lbf": 4260.0, "speed_mph": 45.0}
 
@@ -15,7 +23,7 @@ def _m(d):
 
 def _ke(d):
     # ½·m·v² in in·lbf, then ft·lbf
-    return 0.5 * _m(d) * mph_to_in_s(d["speed_mph"]) ** 2 / 12.0
+    return 0.5 * _m(d) * mph_to_in_s(d["speed_mph"]) ** 2 / IN_LBF_PER_FT_LBF
 
 
 EXERCISE = Exercise(
@@ -40,7 +48,9 @@ EXERCISE = Exercise(
                     "inches: divide by 386.4 in/s².",
                 ),
                 Hint(lambda d: d["weight_lbf"] / 9.81, "9.81 is g in m/s²; here g = 386.4 in/s²."),
-                Hint(lambda d: d["weight_lbf"] * 386.4, "Divide the weight by g; don't multiply."),
+                Hint(
+                    lambda d: d["weight_lbf"] * G_IN_S2, "Divide the weight by g; don't multiply."
+                ),
             ),
         ),
         Part(
@@ -55,13 +65,15 @@ EXERCISE = Exercise(
                     lambda d: 0.5 * d["weight_lbf"] * (FT_S_PER_MPH * d["speed_mph"]) ** 2,
                     "Weight vs mass: ½·m·v² needs the mass W/g, not the weight.",
                 ),
-                Hint(lambda d: _ke(d) * 12.0, "That is in·lbf; divide by 12 for ft·lbf."),
+                Hint(
+                    lambda d: _ke(d) * IN_LBF_PER_FT_LBF, "That is in·lbf; divide by 12 for ft·lbf."
+                ),
                 Hint(
                     lambda d: 0.5 * _m(d) * d["speed_mph"] ** 2,
                     "Convert the speed to in/s (or use slugs with ft/s) before squaring.",
                 ),
                 Hint(
-                    lambda d: _m(d) * mph_to_in_s(d["speed_mph"]) ** 2 / 12.0,
+                    lambda d: _m(d) * mph_to_in_s(d["speed_mph"]) ** 2 / IN_LBF_PER_FT_LBF,
                     "Kinetic energy has a factor ½.",
                 ),
             ),

@@ -26,7 +26,7 @@ from masslib.units import FT_S_PER_MPH, G_FT_S2
 DATA = {"zero_g": 0x0A, "one_g": 0x96, "excess_counts": 96, "duration_s": 2.40, "displayed_mph": 38}
 
 
-def record(d) -> SkidTestRecord:
+def record(d: dict) -> SkidTestRecord:
     """The synthetic record of the case."""
     n_on = int(round(d["duration_s"] / SAMPLE_INTERVAL_S))
     accel = np.full(N_SAMPLES, d["zero_g"], dtype=np.uint8)
@@ -52,7 +52,7 @@ def _analysis(key):
     return skid.analyze_record(record(dict(key)))
 
 
-def analysis(d):
+def analysis(d: dict):  # an analysis whose optional fields the parts read
     return _analysis(tuple(sorted(d.items())))
 
 
