@@ -61,16 +61,28 @@ REPORT_TABLE_6_3 = {
     "double_integration_ft": ((98.00, 99.95), (97.89, 99.56), (99.27, 101.4)),
 }
 
+
 # (true speed mph, one-g volts after the damper was reset) per test: course-defined.
+@dataclass(frozen=True)
+class _SitePlan:
+    """The June 1982 programme at one site (synthetic re-enactment)."""
+
+    surface: Surface
+    date: str
+    place: str
+    tests: tuple[tuple[float, float], ...]  # (speed mph, one-g calibration volts) per test
+    bounce: tuple[float, int]  # fifth-wheel bounce: drop probability, blank windows
+
+
 _PLAN = {
-    "two": dict(
+    "two": _SitePlan(
         surface=SITE_TWO,
         date="June 18, 1982",
         place="Guadalupe at 24th Street, Austin (northbound)",
         tests=((40.55, 2.80), (43.45, 2.62), (44.60, 2.37)),
         bounce=(0.08, 4),
     ),
-    "one": dict(
+    "one": _SitePlan(
         surface=SITE_ONE,
         date="June 17, 1982",
         place="Crossing Place, 0.1 mi north of Riverside Drive, Austin",
@@ -136,25 +148,25 @@ class SkidSession:
 def _session(site: str, seed: int, bounce: bool) -> SkidSession:
     plan = _PLAN[site]
     tests = []
-    for k, (speed, volts) in enumerate(plan["tests"], start=1):
+    for k, (speed, volts) in enumerate(plan.tests, start=1):
         s = seed + 10 * k + (0 if site == "one" else 100)
         unit = LoggerUnit(seed=s, damper="C", one_g_volts=volts)
-        drop, blanks = plan["bounce"] if bounce else (0.0, 0)
-        run = SkidRun(
-            plan["surface"], speed, bounce_drop_prob=drop, bounce_blanks=blanks, seed=s + 1
-        )
+        drop, blanks = plan.bounce if bounce else (0.0, 0)
+        run = SkidRun(plan.surface, speed, bounce_drop_prob=drop, bounce_blanks=blanks, seed=s + 1)
         ram = unit.field_test(run)
+        truth = unit.truth
+        assert truth is not None  # field_test always leaves the run's truth behind
         record = parse_ram_image(ram, source=f"synthetic: emulated test {k}, site {site}")
         analysis = analyze_record(
-            record, skid_length_ft=round(unit.truth.skid_mark_ft, 1), label=f"Test {k}"
+            record, skid_length_ft=round(truth.skid_mark_ft, 1), label=f"Test {k}"
         )
-        tests.append(FieldTest(k, site, plan["date"], run, unit, ram, unit.truth, record, analysis))
+        tests.append(FieldTest(k, site, plan.date, run, unit, ram, truth, record, analysis))
     analyses = [t.analysis for t in tests]
     return SkidSession(
         site,
-        plan["surface"],
-        plan["date"],
-        plan["place"],
+        plan.surface,
+        plan.date,
+        plan.place,
         tests,
         site_curve(analyses, label=f"site {site} (synthetic)"),
         measured_friction_curve(analyses),

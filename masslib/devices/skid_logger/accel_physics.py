@@ -282,7 +282,7 @@ class SkidTruth:
     skid_mark_ft: float
     surface: Surface
     label: str = "synthetic"
-    pulse_times_s: np.ndarray = field(default=None, repr=False)
+    pulse_times_s: np.ndarray | None = field(default=None, repr=False)
     lost_pulses: int = 0
 
 

@@ -178,7 +178,8 @@ class LoggerUnit:
         self.noise_lsb = validate.in_range("noise_lsb", noise_lsb, "counts", 0.0, 5.0)
         self.calibration_move = CalibrationMove()
         self.run: SkidRun | None = None
-        self.truth = None
+        self.truth: phys.SkidTruth | None = None
+        self.addr: int = RAM_BASE
         self.display_log: list[str] = []
         self.warnings: list[str] = []
         self.tape_out: bytes | None = None
@@ -368,6 +369,7 @@ class LoggerUnit:
         run = self.run
         truth = phys.simulate_skid(run, t_end_s=N_SAMPLES * SAMPLE_INTERVAL_S)
         pt = truth.pulse_times_s
+        assert pt is not None  # simulate_skid always records the pulse times
         # 1-s counting windows from the EX press; the brake falls inside one.
         windows = np.arange(-run.cruise_s, 0.0 + 1e-9, 1.0)
         counts = np.histogram(pt, bins=windows)[0] if windows.size > 1 else np.zeros(0, int)
