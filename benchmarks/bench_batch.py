@@ -1,9 +1,19 @@
-"""Benchmark: batch TRAJECT against a loop over the single-run engine (issue 7).
+"""Benchmark: batch TRAJECT against a loop over single runs (issues 7 and 13).
 
-Target: >= 10,000 vehicle runs of a broadside-like slide in <= 10 s on the
-2-core machine.  The variants are the broadside Ford's post-crash slide
-(Table 5-9 inputs, rear wheels locked, grass zone) with the separation
-speed, direction and yaw rate and the friction spread at random (seeded).
+Targets: >= 10,000 vehicle runs of a broadside-like slide in <= 10 s on the
+2-core machine (issue 7); >= 8,000 runs/s (issue 13).  The variants are the
+broadside cars' post-crash slides (Table 5-9 inputs, the Ford's grass zone)
+with the separation speed, direction and yaw rate and the friction spread
+at random (seeded).
+
+What is counted: ``total`` = ``prepare`` (every variant's inputs checked by
+``trajectory.prepare`` and stacked, one Python thread) + ``integrate``
+(``batch.run``: packing the model arrays and the compiled parallel loop,
+all numba threads).  Both are printed with wall time and CPU time
+(``time.process_time``, summed over threads) and the load average, since
+the machine is shared.  ``runs per CPU-second`` does not depend on how much
+of the machine the other users leave us; ``x 2 cores`` is what two idle
+cores would give.
 
 Run: ``python benchmarks/bench_batch.py [N]``.  Prints the figures; not a test.
 """
@@ -12,9 +22,11 @@ import os
 import sys
 import time
 
+import numba
 import numpy as np
 
 from masslib.cases import broadside
+from masslib.physics.trajectory import simulate
 from masslib.studies import batch
 
 
@@ -44,55 +56,69 @@ def variants(n, seed=1):
     return case, out
 
 
+def timed(fn):
+    """(result, wall s, CPU s) of one call."""
+    t0, c0 = time.perf_counter(), time.process_time()
+    res = fn()
+    return res, time.perf_counter() - t0, time.process_time() - c0
+
+
+def load() -> str:
+    one, five, _ = os.getloadavg()
+    return f"load average {one:.2f} (5 min {five:.2f}) on {os.cpu_count()} cores"
+
+
 def main(argv=None):
     argv = sys.argv[1:] if argv is None else argv
     n = int(argv[0]) if argv else 10000
     case, var = variants(n)
     batch.simulate_batch(None, var[:4])  # compile / load the numba cache
-    batch.simulate_batch(None, var[:4], kernel="fast")
     print(f"batch TRAJECT: {n} runs (broadside Chevrolet/Ford slides, seeded spread)")
-    t0 = time.perf_counter()
-    inputs = batch.prepare_batch(None, var)
-    t1 = time.perf_counter()
-    prep = t1 - t0
-    print(f"  prepare (checks + stacking, shared by both kernels) {prep:6.2f} s")
-    totals = {}
-    for kernel in ("engine", "fast"):
-        t1, c1 = time.perf_counter(), time.process_time()
-        res = batch.run(inputs, kernel=kernel)
-        t2, c2 = time.perf_counter(), time.process_time()
-        total = prep + t2 - t1
-        totals[kernel] = total
-        print(
-            f"  kernel={kernel!r:9s} integrate {t2 - t1:6.2f} s, total {total:6.2f} s  ->  "
-            f"{n / total:8.0f} runs/s "
-            f"({'OK' if (n >= 10000 and total <= 10.0) else 'check'} vs >= 10,000 runs in "
-            f"<= 10 s); stopped {int(res.stopped.sum())}/{n}; integrate CPU {c2 - c1:.2f} s "
-            f"(all threads)"
-        )
+    print(f"  ({load()}; numba threads {numba.get_num_threads()})")
+    inputs, w_prep, c_prep = timed(lambda: batch.prepare_batch(None, var))
+    print(f"  prepare (checks + stacking)   wall {w_prep:6.3f} s  CPU {c_prep:6.3f} s")
+    best = None
+    for _ in range(3):  # the best of three: the other users' load comes and goes
+        res, w_run, c_run = timed(lambda: batch.run(inputs))
+        if best is None or w_run < best[0]:
+            best = (w_run, c_run)
+    w_run, c_run = best
+    steps = int(res.n_samples.sum()) - n
+    print(
+        f"  integrate (batch.run)         wall {w_run:6.3f} s  CPU {c_run:6.3f} s (all threads; "
+        f"best of 3; {steps / n:.0f} steps per run, {1e9 * c_run / steps:.0f} ns CPU per step)"
+    )
+    w_tot, c_tot = w_prep + w_run, c_prep + c_run
+    print(
+        f"  total                         wall {w_tot:6.3f} s  CPU {c_tot:6.3f} s  ->  "
+        f"{n / w_tot:7.0f} runs/s wall, {n / c_tot:7.0f} runs per CPU-second "
+        f"(x 2 cores: {2 * n / c_tot:7.0f} runs/s); stopped {int(res.stopped.sum())}/{n}"
+    )
+    on_wall = "met" if n / w_tot >= 8000 else "NOT met"
+    on_cpu = "met" if 2 * n / c_tot >= 8000 else "NOT met"
+    print(
+        f"  target >= 8,000 runs/s: {on_wall} on wall time, {on_cpu} for 2 idle cores; "
+        f"integrate alone {n / w_run:7.0f} runs/s wall, {2 * n / c_run:7.0f} runs/s "
+        f"on 2 idle cores"
+    )
     m = min(n, 1000)
-    t3, c3 = time.perf_counter(), time.process_time()
-    for v in var[:m]:
-        v = dict(v)
-        veh = v.pop("vehicle")
-        from masslib.physics.trajectory import simulate
 
-        simulate(veh, **v)
-    t4, c4 = time.perf_counter(), time.process_time()
-    single = (t4 - t3) / m
+    def loop():
+        for v in var[:m]:
+            v = dict(v)
+            veh = v.pop("vehicle")
+            simulate(veh, **v)
+
+    _, w_loop, c_loop = timed(loop)
     print(
-        f"  loop over masslib.physics.trajectory.simulate: {m} runs in {t4 - t3:.2f} s  ->  "
-        f"{1.0 / single:8.0f} runs/s (CPU {1e3 * (c4 - c3) / m:.2f} ms per run)"
+        f"  loop over trajectory.simulate: {m} runs, wall {w_loop:.3f} s, CPU {c_loop:.3f} s "
+        f"-> {m / w_loop:7.0f} runs/s ({1e3 * c_loop / m:.3f} ms CPU per run)"
     )
-    for kernel, total in totals.items():
-        print(
-            f"  speed-up of the batch (kernel={kernel!r}) over the single-run loop: "
-            f"{single * n / total:5.1f}x"
-        )
     print(
-        f"  (numba threads: {batch.numba.get_num_threads()}; load average "
-        f"{os.getloadavg()[0]:.2f} on {os.cpu_count()} cores)"
+        f"  batch over the single-run loop (same process): wall {(w_loop / m) * n / w_tot:5.1f}x, "
+        f"CPU {(c_loop / m) * n / c_tot:5.1f}x"
     )
+    print(f"  ({load()})")
     return 0
 
 

@@ -2,16 +2,22 @@
 
 Run:  python benchmarks/bench_traject.py      (pycrash optional: pip install pycrash)
 
-Prints medians over repeated runs. The machine is shared and noisy, so the
-comparison with pycrash is run in this same process and quoted as a ratio.
-Targets (issue 2): one 3-4 s post-crash run at dt = 0.01 s, median <= 5 ms;
-the whole broadside (two slides plus CRASH) <= 20 ms; >= 1000x pycrash.
+Prints medians over repeated runs, wall time beside CPU time
+(``time.process_time``) and the load average: the machine is shared and
+noisy, so CPU time is the steadier figure, and the comparison with pycrash
+is run in this same process and quoted as a ratio.
+
+Targets: one post-crash run (``cases.broadside().simulate(0)``, i.e.
+``trajectory.simulate`` with input checking and building the Trajectory)
+<= 0.3 ms (issue 13; issue 2 asked <= 5 ms); the whole broadside (two
+slides plus CRASH) <= 20 ms; >= 1000x pycrash.
 """
 
 from __future__ import annotations
 
 import contextlib
 import io
+import os
 import statistics
 import time
 import warnings
@@ -21,13 +27,21 @@ from masslib.physics.trajectory import simulate
 from masslib.physics.vehicle import Vehicle
 
 
-def median_time(fn, repeat):
-    ts = []
+def median_times(fn, repeat, inner=1):
+    """Median (wall, CPU) seconds per call over ``repeat`` batches of ``inner`` calls."""
+    walls, cpus = [], []
     for _ in range(repeat):
-        t0 = time.perf_counter()
-        fn()
-        ts.append(time.perf_counter() - t0)
-    return statistics.median(ts)
+        t0, c0 = time.perf_counter(), time.process_time()
+        for _ in range(inner):
+            fn()
+        walls.append((time.perf_counter() - t0) / inner)
+        cpus.append((time.process_time() - c0) / inner)
+    return statistics.median(walls), statistics.median(cpus)
+
+
+def load() -> str:
+    one, five, _ = os.getloadavg()
+    return f"load average {one:.2f} (5 min {five:.2f}) on {os.cpu_count()} cores"
 
 
 def pycrash_locked_stop(speed_mph=30.0, dt=0.01):
@@ -79,18 +93,25 @@ def pycrash_locked_stop(speed_mph=30.0, dt=0.01):
     return sim
 
 
+def _line(label, wc, target=""):
+    wall, cpu = wc
+    return f"{label}: median wall {wall * 1e3:.3f} ms, CPU {cpu * 1e3:.3f} ms{target}"
+
+
 def main():
     case = broadside()
     case.simulate(0)  # compile (or load the numba cache) before timing
-    t_one = median_time(lambda: case.simulate(0), 200)
+    case.simulate(1)
+    print(f"bench_traject ({load()})")
     run = case.simulate(0)
-    t_ford = median_time(lambda: case.simulate(1), 200)
+    t_one = median_times(lambda: case.simulate(0), 31, 20)
+    t_ford = median_times(lambda: case.simulate(1), 31, 20)
 
     def whole():
         a, b = case.simulate(0), case.simulate(1)
         case.crash((a, b))
 
-    t_whole = median_time(whole, 100)
+    t_whole = median_times(whole, 21, 10)
     car = Vehicle.from_mass(
         name="bench",
         mass=9.96,
@@ -108,20 +129,25 @@ def main():
         )
 
     ours_stop()
-    t_ours_stop = median_time(ours_stop, 200)
+    t_ours_stop = median_times(ours_stop, 31, 20)
     print(
-        f"post-crash run, Chevrolet ({run.rest_time_s:.2f} s simulated, {len(run.t_s)} steps "
-        f"at dt = 0.01 s): median {t_one * 1e3:.3f} ms  (target <= 5 ms)"
+        _line(
+            f"post-crash run, Chevrolet ({run.rest_time_s:.2f} s simulated, {len(run.t_s)} "
+            f"samples at dt = 0.01 s)",
+            t_one,
+            f"  (target <= 0.3 ms: {'met' if t_one[1] <= 3e-4 else 'NOT met'} on CPU time)",
+        )
     )
-    print(f"post-crash run, Ford: median {t_ford * 1e3:.3f} ms")
-    print(f"whole broadside (2 slides + CRASH): median {t_whole * 1e3:.3f} ms  (target <= 20 ms)")
-    print(f"30 mph locked stop, masslib: median {t_ours_stop * 1e3:.3f} ms")
+    print(_line("post-crash run, Ford (grass zone)", t_ford))
+    print(_line("whole broadside (2 slides + CRASH)", t_whole, "  (target <= 20 ms)"))
+    print(_line("30 mph locked stop, masslib", t_ours_stop))
+    print(f"({load()})")
     try:
         import pycrash  # noqa: F401
     except ImportError:
         print("pycrash not installed: pip install pycrash to run the side-by-side comparison")
         return
-    t_pc = median_time(pycrash_locked_stop, 3)
+    t_pc = median_times(pycrash_locked_stop, 3)
     m = pycrash_locked_stop().veh.model
     d_pc = float((m.Vx.values * 0.01).sum())
     print(
@@ -129,10 +155,16 @@ def main():
         f"(closed form v^2/(2 mu g) = 40.08 ft)"
     )
     print(
-        f"30 mph locked stop, pycrash {getattr(pycrash, '__version__', '')}: median "
-        f"{t_pc * 1e3:.1f} ms (2 s simulated at dt = 0.01 s)"
+        _line(
+            f"30 mph locked stop, pycrash {getattr(pycrash, '__version__', '')} "
+            f"(2 s simulated at dt = 0.01 s)",
+            t_pc,
+        )
     )
-    print(f"ratio pycrash / masslib: {t_pc / t_ours_stop:,.0f}x  (target >= 1000x)")
+    print(
+        f"ratio pycrash / masslib: wall {t_pc[0] / t_ours_stop[0]:,.0f}x, "
+        f"CPU {t_pc[1] / t_ours_stop[1]:,.0f}x  (target >= 1000x)"
+    )
 
 
 if __name__ == "__main__":

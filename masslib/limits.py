@@ -59,6 +59,11 @@ MAX_SLIDE_TIME_S = 60.0
 #: The largest integration step, s, and the fewest steps a motion must be cut into.
 MAX_DT_S = 0.1
 MIN_STEPS_IN_MOTION = 20
+#: The smallest integration step, s: below it RK4's truncation error is far under
+#: rounding and a run only costs time and memory (the report uses 0.01 s).
+MIN_DT_S = 1e-4
+#: The most steps one TRAJECT run may take (t_end_s / dt_s, or 60 s / dt_s to rest).
+MAX_STEPS = 1_000_000
 #: Vehicle mass, lbf·s²/in (500 lbf·s²/in is a 193,000 lbf truck).
 MASS_LBF_S2_IN = Range(0.0, 500.0, "lbf·s²/in", lo_open=True)
 #: Yaw moment of inertia, lbf·s²·in.

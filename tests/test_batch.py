@@ -188,19 +188,36 @@ def test_bad_input_names_variant_and_parameter(variants, word):
         batch.simulate_batch(CAR, variants, speed_mph=30.0, heading_deg=0.0)
 
 
-def test_engine_kernel_is_bit_identical_and_fast_kernel_agrees():
+def test_kernel_argument_is_ignored_and_every_variant_is_bit_identical():
+    # one kernel since issue 13: "engine" and "fast" give the same bits as simulate, also
+    # with positive tractive effort (the old fast kernel's one exception)
     rng = np.random.default_rng(11)
     variants = [random_variant(rng) for _ in range(12)]
-    exact = batch.simulate_batch(CAR, variants)
-    # the fast kernel on braking slides (no positive tractive effort: see the module docstring)
-    for v in variants:
-        v["tractive_effort_pct"] = tuple(min(t, 0.0) for t in v["tractive_effort_pct"])
-    exact = batch.simulate_batch(CAR, variants, kernel="engine")
+    assert any(t > 0 for v in variants for t in v["tractive_effort_pct"])
+    default = batch.simulate_batch(CAR, variants)
+    engine = batch.simulate_batch(CAR, variants, kernel="engine")
     fast = batch.simulate_batch(CAR, variants, kernel="fast")
+    for res in (engine, fast):
+        for name in ("rest_position_ft", "rest_heading_deg", "rest_time_s", "n_samples", "code"):
+            assert np.array_equal(getattr(res, name), getattr(default, name))
     for j, v in enumerate(variants):
         tr = simulate(CAR, **v)
-        assert tuple(exact.rest_position_ft[j]) == tr.rest_position_ft
-        assert exact.rest_time_s[j] == tr.rest_time_s
-    np.testing.assert_allclose(fast.rest_position_ft, exact.rest_position_ft, rtol=1e-9, atol=1e-9)
+        assert tuple(default.rest_position_ft[j]) == tr.rest_position_ft
+        assert default.rest_heading_deg[j] == tr.rest_heading_deg
+        assert default.rest_time_s[j] == tr.rest_time_s
     with pytest.raises(ValueError, match="kernel"):
         batch.simulate_batch(CAR, 1, speed_mph=30.0, heading_deg=0.0, kernel="gpu")
+
+
+def test_run_accepts_stacked_arrays_of_other_dtypes():
+    # studies build BatchInputs by hand; int or read-only arrays must neither fail nor
+    # compile a second kernel
+    case = broadside()
+    base = batch.prepare_batch(None, [broadside_variant(case, 1)] * 2)
+    ref = batch.run(base)
+    odd = dict(base.arrays)
+    odd["nk"] = odd["nk"].astype(np.int32)
+    odd["max_steps"] = odd["max_steps"].astype(np.int32)
+    odd["loads"] = np.broadcast_to(odd["loads"][:1], odd["loads"].shape)
+    res = batch.run(batch.BatchInputs(odd))
+    assert np.array_equal(res.rest_position_ft, ref.rest_position_ft)

@@ -149,3 +149,34 @@ def test_friction_curve_interpolates_and_rejects_bad_tables():
         FrictionCurve((10.0, 5.0), (0.7, 0.8))
     with pytest.raises(ValueError, match="mu"):
         FrictionCurve((0.0,), (-0.1,))
+
+
+@pytest.mark.parametrize("c_mu", [-0.0005, -0.000284, -0.003, -0.01])
+def test_linear_law_table_ends_at_zero_friction_without_rounding_below(c_mu):
+    # eq 3-12 tabulated: the second knot is where μ(1 + C_μ|V|) reaches zero; rounding
+    # must not push it below zero (it used to raise "mu = -1.1e-16 is outside [0, 2]")
+    lin = FrictionCurve.linear(0.75, c_mu)
+    assert lin.mu[-1] >= 0.0
+    assert lin.mu[-1] == pytest.approx(max(0.0, 0.75 * (1 + c_mu * lin.speed_mph[-1] * 17.6)))
+
+
+def test_tire_forces_and_the_integrator_share_one_wheel_law():
+    # the public function is the compiled kernel with cos/sin of the heading passed in
+    from masslib.physics import _kernels
+
+    vx, vy, hd = 420.0, -130.0, 0.4
+    r = tire_forces(vx, vy, hd, 950.0, 0.8, 0.0, 130.0, -40.0)
+    speed = math.sqrt(vx * vx + vy * vy)
+    k = _kernels.wheel_force(
+        vx,
+        vy,
+        speed,
+        math.cos(hd),
+        math.sin(hd),
+        950.0,
+        0.8,
+        130.0 / math.radians(1.0),
+        -40.0,
+        True,
+    )
+    assert (r.circumferential_lbf, r.lateral_lbf, r.slip_angle_rad) == k[:3]

@@ -232,3 +232,31 @@ def test_large_step_message_gives_the_accepted_range():
     with pytest.raises(ValueError) as e:
         simulate(CAR, speed_mph=5, heading_deg=0, tractive_effort_pct=-100, dt_s=0.05)
     assert "accepted range" in str(e.value) and "s" in str(e.value)
+
+
+@pytest.mark.parametrize("dt", [1e-7, 5e-5])
+def test_step_below_the_minimum_is_refused_with_its_range(dt):
+    # previously dt_s = 1e-7 s ran for 20 s and preallocated 4.3 GB
+    with pytest.raises(ValueError) as e:
+        simulate(CAR, speed_mph=30, heading_deg=0, tractive_effort_pct=-100, dt_s=dt)
+    msg = str(e.value)
+    assert "dt_s" in msg and "accepted range [0.0001," in msg and " s" in msg
+
+
+def test_step_count_above_the_maximum_is_refused_with_its_range():
+    # 600 s at the smallest step would be 6 million steps (limits.MAX_STEPS is one million)
+    with pytest.raises(ValueError) as e:
+        simulate(CAR, speed_mph=30, heading_deg=0, t_end_s=600.0, dt_s=1e-4)
+    msg = str(e.value)
+    assert "dt_s" in msg and "accepted range [0.0006," in msg
+    tr = simulate(CAR, speed_mph=30, heading_deg=0, t_end_s=0.01, dt_s=1e-4)
+    assert len(tr.t_s) == 101
+    with pytest.raises(ValueError, match="t_end_s"):
+        simulate(CAR, speed_mph=30, heading_deg=0, t_end_s=0.001)
+
+
+def test_smallest_step_runs_to_rest():
+    tr = simulate(CAR, speed_mph=20, heading_deg=0, tractive_effort_pct=-100, dt_s=1e-4)
+    assert tr.stopped and tr.distance_ft == pytest.approx(
+        closed_form_locked_skid_ft(20.0, 0.75, 0.0), rel=1e-4
+    )

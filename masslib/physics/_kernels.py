@@ -1,8 +1,40 @@
-"""Compiled kernels of TRAJECT: the state equation (eq 3-8) and RK4.
+"""Every numba-compiled function of masslib: the tire law, eq 3-8, RK4, the batch loop.
 
-Everything here works in internal units (in, s, lbf, rad) on plain numpy
-arrays so numba can compile it; :mod:`masslib.physics.trajectory` is the readable
-front door that checks inputs and converts units.
+Why one file
+------------
+numba's on-disk cache keeps one index per source file, stamped with that
+file's modification time.  A cached function is recompiled when *its own*
+file changes, but not when a jitted function it calls, defined in another
+file, changes: the caller's cache entry then keeps running the old callee.
+With every jitted function of the project here, any edit of any kernel
+changes this file's stamp and invalidates all of them together, so a stale
+cache cannot run old code (``tests/test_kernels.py`` keeps it that way).
+
+What is here
+------------
+* :func:`lateral_ratio` — eq 3-22 (corrected), the one copy of the polynomial
+  (:func:`lateral_ratio_array` applies it to numpy arrays for
+  :func:`masslib.physics.tire.lateral_force_ratio`);
+* :func:`friction_table_mu` — μ_s(V) from a per-wheel knot table (eq 3-12 or
+  a measured curve);
+* :func:`wheel_force` — one wheel's forces (eqs 3-13 … 3-22) from its
+  contact-patch velocity and the cosine and sine of its heading; also what
+  :func:`masslib.physics.tire.tire_forces` runs;
+* :func:`rhs` — the state equation (eq 3-8) summed over the four wheels;
+* :func:`rest_before_step`, :func:`rest_after_step` — the rest rules;
+* :func:`advance` and :func:`integrate` — the one integration loop (classical
+  RK4 at a fixed step, the rest rules, the end time), with or
+  without stored histories, used by :func:`masslib.physics.trajectory.simulate`
+  and, per variant, by :func:`run_batch` (the parallel loop of
+  :mod:`masslib.studies.batch`).
+
+A run's parameters reach the kernels as one flat float64 array ``P``
+(:func:`pack_model` for one run, :func:`pack_models` for a batch; layout
+beside :func:`zone_base`): one array argument instead of fifteen keeps each
+of the four evaluations of eq 3-8 per step cheap to call.
+
+Everything works in internal units (in, s, lbf, rad) on plain numpy arrays;
+:mod:`masslib.physics.trajectory` checks inputs and converts units.
 
 State vector (eq 3-8): ``[x, y, θ, u, v, Ω]`` — c.g. position (in), heading
 (rad), c.g. velocity on the ground axes (in/s) and yaw rate (rad/s).
@@ -10,6 +42,17 @@ State vector (eq 3-8): ``[x, y, θ, u, v, Ω]`` — c.g. position (in), heading
 Per-wheel parameters are indexed ``[zone, wheel]``; zone 0 is the zone
 containing the start position, zone k ≥ 1 applies to a wheel whose contact
 patch lies on the far side of boundary line k (the last such line wins).
+
+Compilation
+-----------
+Functions compile lazily on first call and are cached on disk
+(``cache=True``).  Callers pass one set of argument types (float64 C arrays,
+int64 counts, Python floats, ints and bools; no literal constants at inner
+call sites, which numba would compile separately), so each function has
+one specialisation; the parallel batch kernel is compiled only when a batch
+is run.  :func:`warm_cache` compiles (or loads) everything at once, e.g.
+right after installing.  No ``fastmath``: results are IEEE-exact and the
+same bits in a single run and in a batch.
 """
 
 from __future__ import annotations
@@ -19,7 +62,18 @@ import math
 import numba
 import numpy as np
 
-from masslib.physics.tire import friction_table_mu, tire_core
+# This file imports nothing from masslib: a module-level constant of another file used
+# in a kernel is frozen into the compiled code, and numba's cache would not notice an
+# edit of that file either (tests/test_kernels.py checks it).
+
+
+#: β at which the lateral force saturates (eq 3-20: the line C·α/3).
+BETA_SATURATION = 3.0
+# eq 3-22's coefficients 1/3 and 1/27 (the corrected cubic term, errata) as factors:
+# multiplying instead of dividing leaves the divider, which the square roots share and
+# which limits rhs, to the divisions that cannot be avoided
+_THIRD = 1.0 / 3.0
+_TWENTY_SEVENTH = 1.0 / 27.0
 
 # Rest detection: the slide is over when the c.g. would stop within the next
 # step while the yaw rate is below this, or when both are this small.
@@ -27,27 +81,182 @@ REST_YAW_RAD_S = 2.0 * math.pi / 180.0
 REST_SPEED_IN_S = 0.5
 CODE_RUNNING, CODE_REST, CODE_T_END, CODE_T_MAX = 0, 1, 2, 3
 
+#: The decorators: cached on disk, numpy's error model (no division-by-zero checks;
+#: every division is guarded by the model), and the variant numba inlines into its
+#: caller at the IR level (the two helpers of the rare paths of ``integrate``).  Hot code
+#: does not use it: IR-inlining helpers that take arrays made the step loop slower.
+_jit = numba.njit(cache=True, error_model="numpy")
+_jit_inline = numba.njit(cache=True, error_model="numpy", inline="always")
 
-@numba.njit(cache=True)
-def wheel_zone(i, x, y, c, s, px, py, zlines, zside, nz):
+
+# --------------------------------------------------------------------- tire
+
+
+@_jit
+def lateral_ratio(beta):
+    """F_L / F_max of eq 3-22 (corrected): β − β|β|/3 + β³/27 below saturation, else sign β."""
+    b = abs(beta)
+    if b < BETA_SATURATION:
+        return beta - beta * b * _THIRD + beta * beta * beta * _TWENTY_SEVENTH
+    if beta > 0.0:
+        return 1.0
+    if beta < 0.0:
+        return -1.0
+    return beta  # NaN stays NaN
+
+
+@_jit
+def lateral_ratio_many(beta, out):
+    """:func:`lateral_ratio` over a 1-D float64 array, into ``out``."""
+    for k in range(beta.shape[0]):
+        out[k] = lateral_ratio(beta[k])
+
+
+def lateral_ratio_array(beta) -> np.ndarray:
+    """:func:`lateral_ratio` applied elementwise to an array of any shape (numpy wrapper)."""
+    b = np.asarray(beta, dtype=np.float64)
+    flat = np.ascontiguousarray(b.ravel())
+    out = np.empty_like(flat)
+    lateral_ratio_many(flat, out)
+    return out.reshape(b.shape)
+
+
+@_jit
+def friction_table_mu(v_in_s, P, kv0, kmu0, n):
+    """μ_s at wheel speed ``v_in_s`` from a knot table held in the flat model array ``P``.
+
+    ``P[kv0 : kv0 + n]`` are strictly increasing speeds (in/s) and
+    ``P[kmu0 : kmu0 + n]`` the coefficients; linear between knots, held at
+    the end values outside (eq 3-12 as a table, or a measured curve).
+    """
+    if n == 1 or v_in_s <= P[kv0]:
+        return P[kmu0]
+    if v_in_s >= P[kv0 + n - 1]:
+        return P[kmu0 + n - 1]
+    for k in range(1, n):
+        if v_in_s <= P[kv0 + k]:
+            f = (v_in_s - P[kv0 + k - 1]) / (P[kv0 + k] - P[kv0 + k - 1])
+            return P[kmu0 + k - 1] + f * (P[kmu0 + k] - P[kmu0 + k - 1])
+    return P[kmu0 + n - 1]
+
+
+@_jit
+def slip_angle(v_c, v_l):
+    """Eq 3-14 reduced to [−π/2, π/2] from the forward and leftward wheel velocity."""
+    if v_c != 0.0:
+        return -math.atan(v_l / v_c)
+    if v_l > 0.0:
+        return -0.5 * math.pi
+    if v_l < 0.0:
+        return 0.5 * math.pi
+    return 0.0
+
+
+@_jit
+def wheel_force(vx, vy, speed, ch, sh, load, mu_s, c_rad, te_pct, want_alpha):
+    """One wheel's forces (eqs 3-13 … 3-22); the one copy of the tire law.
+
+    Parameters (internal units)
+    ---------------------------
+    vx, vy : contact-patch velocity on the ground axes, in/s; ``speed`` its
+        magnitude √(vx² + vy²).
+    ch, sh : cosine and sine of the wheel heading θ + ψ (the caller computes
+        them once: from the angle directly, or by angle addition).
+    load : normal load W, lbf.  mu_s : speed-adjusted friction (eq 3-12).
+    c_rad : cornering stiffness, lbf/rad.  te_pct : tractive effort, percent.
+    want_alpha : also compute the slip angle where the forces do not need it
+        (locked or spinning wheels); 0 is returned for it otherwise.
+
+    Returns
+    -------
+    (F_C, F_L, α, Fx, Fy)
+        Circumferential (forward) and lateral (left) force in the wheel
+        frame, slip angle, and the force on the ground axes.
+    """
+    v_c = vx * ch + vy * sh  # forward component of the contact-patch velocity
+    v_l = -vx * sh + vy * ch  # leftward component
+    fmax = mu_s * load
+    rolling = fmax > 0.0 and -100.0 < te_pct < 100.0
+    alpha = slip_angle(v_c, v_l) if (rolling or want_alpha) else 0.0
+    if fmax <= 0.0:
+        return 0.0, 0.0, alpha, 0.0, 0.0
+    if te_pct <= -100.0:
+        # Locked wheel: a full slide, μ_s·W straight against the velocity.
+        if speed == 0.0:
+            return 0.0, 0.0, alpha, 0.0, 0.0
+        q = fmax / speed
+        fx = -q * vx
+        fy = -q * vy
+        return fx * ch + fy * sh, -fx * sh + fy * ch, alpha, fx, fy
+    if te_pct >= 100.0:
+        # Spinning wheel: the whole circle goes to traction, F_L → 0.
+        return fmax, 0.0, alpha, fmax * ch, fmax * sh
+    request = abs(te_pct) * 0.01 * fmax
+    fc = 0.0
+    if te_pct > 0.0:
+        fc = request  # driving: forward whatever the motion (limit μW)
+    elif te_pct < 0.0:
+        limit = fmax * math.cos(alpha)  # braking limit μW cos α
+        mag = request if request < limit else limit
+        if v_c > 0.0:
+            fc = -mag
+        elif v_c < 0.0:
+            fc = mag
+    remaining_sq = fmax * fmax - fc * fc
+    remaining = math.sqrt(remaining_sq) if remaining_sq > 0.0 else 0.0
+    fl = 0.0
+    if remaining > 0.0 and v_l != 0.0:
+        ratio = lateral_ratio(c_rad * abs(alpha) / remaining)  # eq 3-21 magnitude, eq 3-22
+        # The lateral force opposes the lateral velocity whatever the sign of
+        # α: a wheel moving backwards has the α-to-force sign reversed.
+        fl = -remaining * ratio if v_l > 0.0 else remaining * ratio
+    return fc, fl, alpha, fc * ch - fl * sh, fc * sh + fl * ch
+
+
+# ------------------------------------------------------------- eq 3-8, RK4
+
+
+# The flat model array P of one run (built by pack_models): passing one array
+# instead of fifteen keeps each call of rhs cheap.  Layout:
+#   P[0] 1/mass, P[1] 1/inertia (eq 3-8 multiplies by them: see _THIRD),
+#   P[2] zone count nz, P[3] knots per table K,
+#   P[4:8] x'_i, P[8:12] y'_i, P[12:16] loads, P[16:20] cornering stiffness (lbf/rad),
+#   then one block of ZONE_HEAD + 8K values per zone z, from zone_base(z, K):
+#   +0 cos ψ_i, +4 sin ψ_i, +8 tractive effort_i, +12 boundary line (x1, y1, x2, y2),
+#   +16 side, +17 knot count_i, +21 knot speeds [i, k], +21 + 4K knot μ [i, k].
+HEAD = 20
+ZONE_HEAD = 21
+
+
+@_jit
+def zone_base(z, K):
+    """Index in P of zone ``z``'s block (tables of ``K`` knots)."""
+    return HEAD + z * (ZONE_HEAD + 8 * K)
+
+
+@_jit
+def wheel_zone(i, x, y, c, s, P, nz, K):
     """Zone index of wheel ``i`` for a c.g. at (x, y) with heading cos/sin (c, s)."""
-    wx = x + c * px[i] - s * py[i]
-    wy = y + s * px[i] + c * py[i]
+    wx = x + c * P[4 + i] - s * P[8 + i]
+    wy = y + s * P[4 + i] + c * P[8 + i]
     z = 0
     for k in range(1, nz):
-        cross = (zlines[k, 2] - zlines[k, 0]) * (wy - zlines[k, 1]) - (
-            zlines[k, 3] - zlines[k, 1]
-        ) * (wx - zlines[k, 0])
-        if cross * zside[k] > 0.0:
+        b = zone_base(k, K) + 12
+        cross = (P[b + 2] - P[b]) * (wy - P[b + 1]) - (P[b + 3] - P[b + 1]) * (wx - P[b])
+        if cross * P[b + 4] > 0.0:
             z = k
     return z
 
 
-@numba.njit(cache=True)
-def rhs(
-    state, mass, inertia, px, py, loads, c_rad, steer, te, kv, kmu, nk, zlines, zside, nz, wheel_out
-):
-    """Time derivative of the state (eq 3-8); fills ``wheel_out[i] = (F_C, F_L, α, zone)``.
+@_jit
+def rhs(state, P, nz, K, deriv, wheel_out, wrow, store):
+    """Eq 3-8: d(state)/dt into ``deriv``; with ``store``, wheel_out[wrow, i] = (F_C, F_L, α, zone).
+
+    ``P`` is the flat model array (layout above), with ``nz`` zones and
+    ``K`` knots per friction table.  Each wheel heading's
+    cosine and sine come from angle addition of θ and the steer angle ψ,
+    whose cosine and sine are in ``P``.  The slip angle of a locked or
+    spinning wheel is computed only when stored (``store``).
 
     Forces are summed on the ground axes (eqs 3-5, 3-6); the yaw moment is
     summed from the body-frame components of eq 3-9, F′x (forward) and F′y
@@ -60,28 +269,42 @@ def rhs(
     fy_sum = 0.0
     moment = 0.0
     for i in range(4):
-        rx = c * px[i] - s * py[i]
-        ry = s * px[i] + c * py[i]
-        z = wheel_zone(i, x, y, c, s, px, py, zlines, zside, nz)
+        pxi = P[4 + i]
+        pyi = P[8 + i]
+        rx = c * pxi - s * pyi
+        ry = s * pxi + c * pyi
+        z = wheel_zone(i, x, y, c, s, P, nz, K) if nz > 1 else 0
+        b = zone_base(z, K)
         vx = u - om * ry  # eq 3-1: c.g. velocity plus Ω × r
         vy = v + om * rx
         speed = math.sqrt(vx * vx + vy * vy)
-        mu_s = friction_table_mu(speed, kv[z, i], kmu[z, i], nk[z, i])  # eq 3-12
-        psi = steer[z, i]
-        fc, fl, alpha, fx, fy = tire_core(vx, vy, th + psi, loads[i], mu_s, c_rad[i], te[z, i])
+        mu_s = friction_table_mu(  # eq 3-12
+            speed, P, b + ZONE_HEAD + i * K, b + ZONE_HEAD + 4 * K + i * K, int(P[b + 17 + i])
+        )
+        cp = P[b + i]
+        sp = P[b + 4 + i]
+        fc, fl, alpha, fx, fy = wheel_force(
+            vx, vy, speed, c * cp - s * sp, s * cp + c * sp, P[12 + i], mu_s, P[16 + i],
+            P[b + 8 + i], store,
+        )  # fmt: skip
         fx_sum += fx
         fy_sum += fy
-        fxb = fc * math.cos(psi) - fl * math.sin(psi)  # eq 3-9, body forward
-        fyb = fc * math.sin(psi) + fl * math.cos(psi)  # eq 3-9, body left
-        moment += px[i] * fyb - py[i] * fxb
-        wheel_out[i, 0] = fc
-        wheel_out[i, 1] = fl
-        wheel_out[i, 2] = alpha
-        wheel_out[i, 3] = z
-    return u, v, om, fx_sum / mass, fy_sum / mass, moment / inertia
+        # eq 3-9: body forward F′x = F_C cos ψ − F_L sin ψ, left F′y = F_C sin ψ + F_L cos ψ
+        moment += pxi * (fc * sp + fl * cp) - pyi * (fc * cp - fl * sp)
+        if store:
+            wheel_out[wrow, i, 0] = fc
+            wheel_out[wrow, i, 1] = fl
+            wheel_out[wrow, i, 2] = alpha
+            wheel_out[wrow, i, 3] = z
+    deriv[0] = u
+    deriv[1] = v
+    deriv[2] = om
+    deriv[3] = fx_sum * P[0]
+    deriv[4] = fy_sum * P[0]
+    deriv[5] = moment * P[1]
 
 
-@numba.njit(cache=True)
+@_jit
 def rest_before_step(cur, k1, h):
     """The rest rules checked before a step of length ``h`` (``k1`` = derivative at ``cur``).
 
@@ -89,8 +312,7 @@ def rest_before_step(cur, k1, h):
     and yaw rate below the thresholds); 2 — the c.g. would stop inside the
     step while barely turning: ``cur`` is moved to the stop at constant
     acceleration (exact for a Coulomb slide), its velocities set to zero,
-    and the time to the stop ``hs`` returned.  Shared by :func:`integrate`
-    and the batch kernel of :mod:`masslib.studies.batch`, so both stop alike.
+    and the time to the stop ``hs`` returned.
     """
     speed = math.sqrt(cur[3] * cur[3] + cur[4] * cur[4])
     if speed < REST_SPEED_IN_S and abs(cur[5]) < REST_YAW_RAD_S:
@@ -108,7 +330,7 @@ def rest_before_step(cur, k1, h):
     return 0, 0.0
 
 
-@numba.njit(cache=True)
+@_jit
 def rest_after_step(cur, speed_before, yaw_rate_before):
     """The rest rule checked after a step: spinning nearly in place, the yaw rate reversed.
 
@@ -124,185 +346,375 @@ def rest_after_step(cur, speed_before, yaw_rate_before):
     return False
 
 
-@numba.njit(cache=True)
-def integrate(
-    s0,
-    mass,
-    inertia,
-    px,
-    py,
-    loads,
-    c_rad,
-    steer,
-    te,
-    kv,
-    kmu,
-    nk,
-    zlines,
-    zside,
-    dt,
-    t_end,
-    to_rest,
-    max_steps,
-):
-    """Fixed-step RK4 from ``s0``.
+@_jit_inline
+def _grow(t, S, D, W):
+    """The four history buffers with twice the rows, the old rows copied."""
+    n = t.shape[0]
+    t2 = np.empty(2 * n)
+    S2 = np.empty((2 * n, 6))
+    D2 = np.empty((2 * n, 6))
+    W2 = np.empty((2 * n, 4, 4))
+    # element loops, not slice assignment: numba's broadcasting setitem drags
+    # its error-message string code into the compile (seconds on a cold cache)
+    for r in range(n):
+        t2[r] = t[r]
+        for j in range(6):
+            S2[r, j] = S[r, j]
+            D2[r, j] = D[r, j]
+        for i in range(4):
+            for j in range(4):
+                W2[r, i, j] = W[r, i, j]
+    return t2, S2, D2, W2
 
-    Runs until rest (``to_rest``), until ``t_end`` (the last step is
-    shortened to land on it exactly), or for ``max_steps`` steps.
+
+@_jit_inline
+def _rest_row(t, S, D, W, r, r_prev, time, cur):
+    """Store the rest sample in row ``r``: no derivative, no wheel force, the zones kept."""
+    t[r] = time
+    for j in range(6):
+        S[r, j] = cur[j]
+        D[r, j] = 0.0
+    for i in range(4):
+        zone = W[r_prev, i, 3]
+        W[r, i, 0] = 0.0
+        W[r, i, 1] = 0.0
+        W[r, i, 2] = 0.0
+        W[r, i, 3] = zone
+
+
+@_jit
+def advance(  # noqa: C901 - the step loop with the three end rules; split, it reads worse
+    cur, P, nz, K, t, S, D, W, n, time, dist, dt, t_end, to_rest, max_steps, keep
+):
+    """The RK4 loop of :func:`integrate`, from sample ``n`` at ``time`` with state ``cur``.
+
+    Stores each sample in row ``n`` of ``t``, ``S``, ``D``, ``W`` (row 0
+    without ``keep``) and steps until the run ends, or, with ``keep``, until
+    the buffers are full.  The buffers are arguments that this loop never
+    replaces, so numba adds no reference counting to it.
 
     Returns
     -------
-    t, states, derivs, wheels, n, code
-        Arrays with ``n`` valid rows; ``code`` is CODE_REST, CODE_T_END or
-        CODE_T_MAX.
+    n, time, dist, code
+        The last sample, its time, the path length so far (in) and
+        CODE_REST, CODE_T_END or CODE_T_MAX; CODE_RUNNING when the buffers
+        are full and sample ``n`` is still to be stored.
     """
-    nz = zlines.shape[0]
-    t = np.empty(max_steps + 1)
-    S = np.empty((max_steps + 1, 6))
-    D = np.zeros((max_steps + 1, 6))
-    W = np.zeros((max_steps + 1, 4, 4))
-    tmp = np.empty(6)
     k1 = np.empty(6)
     k2 = np.empty(6)
     k3 = np.empty(6)
     k4 = np.empty(6)
-    scratch = np.empty((4, 4))
-    cur = s0.copy()
-    time = 0.0
-    code = CODE_T_MAX
-    n = 0
-    for n in range(max_steps + 1):
-        t[n] = time
-        S[n] = cur
-        d = rhs(
-            cur,
-            mass,
-            inertia,
-            px,
-            py,
-            loads,
-            c_rad,
-            steer,
-            te,
-            kv,
-            kmu,
-            nk,
-            zlines,
-            zside,
-            nz,
-            W[n],
-        )
+    tmp = np.empty(6)
+    quiet = keep and not keep  # False, typed like ``keep`` (one compiled rhs)
+    cap = t.shape[0]
+    while True:
+        if keep and n >= cap:
+            return n, time, dist, CODE_RUNNING
+        r = n if keep else n * 0
+        t[r] = time
         for j in range(6):
-            k1[j] = d[j]
-            D[n, j] = d[j]
+            S[r, j] = cur[j]
+        rhs(cur, P, nz, K, k1, W, r, keep)
+        for j in range(6):
+            D[r, j] = k1[j]
         if not to_rest and time >= t_end - 1e-12:
-            code = CODE_T_END
-            break
+            return n, time, dist, CODE_T_END
         if n == max_steps:
-            break
+            return n, time, dist, CODE_T_MAX
         h = dt
         if not to_rest and time + h > t_end:
             h = t_end - time
         speed = math.sqrt(cur[3] * cur[3] + cur[4] * cur[4])
+        yaw_rate = cur[5]
+        x_prev = cur[0]
+        y_prev = cur[1]
+        stop = False
         if to_rest:
             status, hs = rest_before_step(cur, k1, h)
             if status == 1:
-                code = CODE_REST
-                break
+                return n, time, dist, CODE_REST
             if status == 2:
                 time += hs
-                n += 1
-                t[n] = time
-                S[n] = cur
-                for j in range(6):
-                    D[n, j] = 0.0
-                for i in range(4):
-                    W[n, i, 3] = W[n - 1, i, 3]
-                code = CODE_REST
-                break
-        for j in range(6):
-            tmp[j] = cur[j] + 0.5 * h * k1[j]
-        d = rhs(
-            tmp,
-            mass,
-            inertia,
-            px,
-            py,
-            loads,
-            c_rad,
-            steer,
-            te,
-            kv,
-            kmu,
-            nk,
-            zlines,
-            zside,
-            nz,
-            scratch,
-        )
-        for j in range(6):
-            k2[j] = d[j]
-            tmp[j] = cur[j] + 0.5 * h * k2[j]
-        d = rhs(
-            tmp,
-            mass,
-            inertia,
-            px,
-            py,
-            loads,
-            c_rad,
-            steer,
-            te,
-            kv,
-            kmu,
-            nk,
-            zlines,
-            zside,
-            nz,
-            scratch,
-        )
-        for j in range(6):
-            k3[j] = d[j]
-            tmp[j] = cur[j] + h * k3[j]
-        d = rhs(
-            tmp,
-            mass,
-            inertia,
-            px,
-            py,
-            loads,
-            c_rad,
-            steer,
-            te,
-            kv,
-            kmu,
-            nk,
-            zlines,
-            zside,
-            nz,
-            scratch,
-        )
-        for j in range(6):
-            k4[j] = d[j]
-            cur[j] += h / 6.0 * (k1[j] + 2.0 * k2[j] + 2.0 * k3[j] + k4[j])
-        time += h
-        if to_rest and rest_after_step(cur, speed, S[n, 5]):
+                stop = True
+        if not stop:
+            # one classical RK4 step (written out here: numba's IR inlining of a helper
+            # taking these arrays gave slower code)
+            for j in range(6):
+                tmp[j] = cur[j] + 0.5 * h * k1[j]
+            rhs(tmp, P, nz, K, k2, W, r, quiet)
+            for j in range(6):
+                tmp[j] = cur[j] + 0.5 * h * k2[j]
+            rhs(tmp, P, nz, K, k3, W, r, quiet)
+            for j in range(6):
+                tmp[j] = cur[j] + h * k3[j]
+            rhs(tmp, P, nz, K, k4, W, r, quiet)
+            for j in range(6):
+                cur[j] += h / 6.0 * (k1[j] + 2.0 * k2[j] + 2.0 * k3[j] + k4[j])
+            time += h
+            stop = to_rest and rest_after_step(cur, speed, yaw_rate)
+        if not keep:  # (a stored history has its own path length)
+            dx = cur[0] - x_prev
+            dy = cur[1] - y_prev
+            dist += math.sqrt(dx * dx + dy * dy)
+        n += 1
+        if stop:
+            if keep and n >= cap:
+                return n - 1, time, dist, -CODE_REST  # the rest row needs one more row
+            _rest_row(t, S, D, W, n if keep else n * 0, r, time, cur)
+            return n, time, dist, CODE_REST
+
+
+@_jit
+def integrate(s0, P, nz, K, dt, t_end, to_rest, max_steps, keep, rows):
+    """Fixed-step RK4 from ``s0``: the one integration loop of TRAJECT.
+
+    ``P`` is the run's flat model array (:func:`pack_models`), with ``nz``
+    zones and ``K`` knots per friction table.  Runs until rest
+    (``to_rest``), until ``t_end`` (the last step is shortened to land on
+    it exactly), or for ``max_steps`` steps.
+
+    With ``keep`` every sample is stored in buffers that start with
+    ``rows`` rows and double when full; without it only the current sample
+    is held (in row 0), for the batch kernel.
+
+    Returns
+    -------
+    t, states, derivs, wheels, n, code, distance_in, time
+        Histories with ``n`` rows (one row, the last sample, without
+        ``keep``); ``code`` is CODE_REST, CODE_T_END or CODE_T_MAX;
+        ``distance_in`` the length of the c.g. path summed step by step, in
+        (without ``keep`` only; 0 otherwise); ``time`` the time of the last
+        sample, s.
+    """
+    cap = max(rows, 2) if keep else 1
+    t = np.empty(cap)
+    S = np.empty((cap, 6))
+    D = np.empty((cap, 6))
+    W = np.empty((cap, 4, 4))
+    cur = s0.copy()
+    n = max_steps * 0  # (an int64 zero: a literal 0 would compile ``advance`` twice)
+    n, time, dist, code = advance(
+        cur, P, nz, K, t, S, D, W, n, 0.0, 0.0, dt, t_end, to_rest, max_steps, keep
+    )
+    while code == CODE_RUNNING or code == -CODE_REST:
+        t, S, D, W = _grow(t, S, D, W)
+        if code == CODE_RUNNING:
+            n, time, dist, code = advance(
+                cur, P, nz, K, t, S, D, W, n, time, dist, dt, t_end, to_rest, max_steps, keep
+            )
+        else:  # the rest sample did not fit
             n += 1
-            t[n] = time
-            S[n] = cur
-            for i in range(4):
-                W[n, i, 3] = W[n - 1, i, 3]
+            _rest_row(t, S, D, W, n, n - 1, time, cur)
             code = CODE_REST
-            break
-    return t[: n + 1], S[: n + 1], D[: n + 1], W[: n + 1], n + 1, code
+    if keep:
+        return t[: n + 1], S[: n + 1], D[: n + 1], W[: n + 1], n + 1, code, dist, time
+    return t, S, D, W, n + 1, code, dist, time
+
+
+# -------------------------------------------------------------------- batch
+
+
+@numba.njit(cache=True, error_model="numpy", parallel=True)
+def run_batch(s0, P, nz, K, dt, t_end, to_rest, max_steps, out):
+    """:func:`integrate` without histories for each of N variants, in parallel.
+
+    Row ``j`` of each argument is variant ``j``'s argument of
+    :func:`integrate` (``P`` from :func:`pack_models`, padded to the
+    batch's zone and knot counts).  ``out[j]`` receives x, y, θ, u, v, Ω,
+    time, path length (in), code and the number of samples a single run
+    would store.
+    """
+    for j in numba.prange(s0.shape[0]):
+        _, S, _, _, ns, code, dist, time = integrate(
+            s0[j], P[j], nz[j], K, dt[j], t_end[j], to_rest[j], max_steps[j], nz[j] < 0, K * 0 + 1
+        )  # (keep = False and rows = 1 typed as bool and int64, not as literals: one compile)
+        for k in range(6):
+            out[j, k] = S[0, k]
+        out[j, 6] = time
+        out[j, 7] = dist
+        out[j, 8] = code
+        out[j, 9] = ns
+
+
+def run_many(s0, P, nz, K, dt, t_end, to_rest, max_steps, out, chunk: int = 16) -> None:
+    """:func:`run_batch` with the variants handed to the threads ``chunk`` at a time.
+
+    numba's default splits the N variants into one equal block per thread;
+    on a shared machine a thread that loses its core then holds everyone
+    up.  Small chunks taken in turn keep both cores busy to the end.
+    """
+    old = numba.set_parallel_chunksize(chunk)
+    try:
+        run_batch(s0, P, nz, K, dt, t_end, to_rest, max_steps, out)
+    finally:
+        numba.set_parallel_chunksize(old)
+
+
+# ------------------------------------------------------------ plain python
+
+
+def pack_models(mass, inertia, px, py, loads, c_rad, steer, te, kv, kmu, nk, zlines, zside):
+    """Flat model arrays P, shape (N, L), of N runs from their stacked engine arrays.
+
+    Arguments have the variant as first axis: ``mass`` (N,), ``px`` (N, 4),
+    ``steer`` (N, Z, 4) in rad, ``kv``/``kmu`` (N, Z, 4, K), ``nk`` (N, Z, 4),
+    ``zlines`` (N, Z, 4), ``zside`` (N, Z).  The steer angles' cosines and
+    sines are taken with :func:`math.cos`/:func:`math.sin` element by
+    element, so a single run and a batch get the same bits.
+    """
+    steer = np.asarray(steer, dtype=np.float64)
+    n, nz, _ = steer.shape
+    k = np.shape(kv)[3]
+    P = np.zeros((n, HEAD + nz * (ZONE_HEAD + 8 * k)))
+    P[:, 0] = 1.0 / np.asarray(mass, dtype=np.float64)
+    P[:, 1] = 1.0 / np.asarray(inertia, dtype=np.float64)
+    P[:, 2] = nz
+    P[:, 3] = k
+    P[:, 4:8] = px
+    P[:, 8:12] = py
+    P[:, 12:16] = loads
+    P[:, 16:20] = c_rad
+    blk = P[:, HEAD:].reshape(n, nz, ZONE_HEAD + 8 * k)
+    flat = steer.ravel().tolist()
+    blk[:, :, 0:4] = np.array([math.cos(a) for a in flat]).reshape(n, nz, 4)
+    blk[:, :, 4:8] = np.array([math.sin(a) for a in flat]).reshape(n, nz, 4)
+    blk[:, :, 8:12] = te
+    blk[:, :, 12:16] = zlines
+    blk[:, :, 16] = zside
+    blk[:, :, 17:21] = nk
+    blk[:, :, ZONE_HEAD : ZONE_HEAD + 4 * k] = np.reshape(kv, (n, nz, 4 * k))
+    blk[:, :, ZONE_HEAD + 4 * k :] = np.reshape(kmu, (n, nz, 4 * k))
+    return P
+
+
+def pack_model(a: dict) -> np.ndarray:
+    """The flat model array P of one run from its engine arguments (``trajectory.prepare``).
+
+    The same values, in the same layout, as row 0 of :func:`pack_models`
+    on the run stacked alone; built from Python lists, which is faster for
+    one run.
+    """
+    steer = a["steer"]
+    nz = steer.shape[0]
+    k = a["kv"].shape[2]
+    head = [1.0 / a["mass"], 1.0 / a["inertia"], nz, k]
+    for key in ("px", "py", "loads", "c_rad"):
+        head += a[key].tolist()
+    rows = []
+    for z in range(nz):
+        st = steer[z].tolist()
+        rows += [math.cos(x) for x in st]
+        rows += [math.sin(x) for x in st]
+        rows += a["te"][z].tolist()
+        rows += a["zlines"][z].tolist()
+        rows.append(a["zside"][z])
+        rows += a["nk"][z].tolist()
+        rows += a["kv"][z].ravel().tolist()
+        rows += a["kmu"][z].ravel().tolist()
+    return np.array(head + rows, dtype=np.float64)
 
 
 def pack_lines(lines_in, sides):
-    """Zone boundary lines as an (nz, 4) array with a dummy row 0."""
+    """Zone boundary lines as an (nz, 4) array with a dummy row 0, and their sides (nz,)."""
     nz = len(lines_in) + 1
+    if nz == 1:
+        return np.zeros((1, 4)), np.zeros(1)
     z = np.zeros((nz, 4))
     side = np.zeros(nz)
     for k, ((x1, y1), (x2, y2)) in enumerate(lines_in, start=1):
         z[k] = (x1, y1, x2, y2)
         side[k] = sides[k - 1]
     return z, side
+
+
+#: Names of the per-run model arrays :func:`pack_models` takes, in order.
+MODEL_KEYS = (
+    "mass",
+    "inertia",
+    "px",
+    "py",
+    "loads",
+    "c_rad",
+    "steer",
+    "te",
+    "kv",
+    "kmu",
+    "nk",
+    "zlines",
+    "zside",
+)
+
+
+def run_single(args: dict, keep: bool = True) -> tuple:
+    """:func:`integrate` on the engine arguments of one run (``trajectory.prepare``'s dict).
+
+    Returns the tuple of :func:`integrate`.  ``args["rows"]`` (history rows
+    to start with) is optional.
+    """
+    P = pack_model(args)
+    return integrate(
+        args["s0"],
+        P,
+        int(args["steer"].shape[0]),
+        int(args["kv"].shape[2]),
+        float(args["dt"]),
+        float(args["t_end"]),
+        bool(args["to_rest"]),
+        int(args["max_steps"]),
+        bool(keep),
+        int(args.get("rows", 64)),
+    )
+
+
+def warm_cache(batch: bool = True) -> None:
+    """Compile (or load from numba's cache) every kernel, e.g. once after installing.
+
+    Runs a tiny slide through :func:`integrate` and, with ``batch``, two
+    variants through :func:`run_batch`; also the vectorised eq 3-22 and
+    the wheel-force function as :func:`masslib.physics.tire.tire_forces`
+    calls it.
+    """
+    args = _tiny_args()
+    run_single(args)
+    lateral_ratio_array(np.zeros(1))
+    wheel_force(1.0, 0.0, 1.0, 1.0, 0.0, 1.0, 0.5, 1.0, 0.0, True)
+    if batch:
+        n = 2
+        P = pack_models(*[np.repeat(np.asarray(args[k])[None], n, axis=0) for k in MODEL_KEYS])
+        run_batch(
+            np.repeat(args["s0"][None], n, axis=0),
+            P,
+            np.ones(n, dtype=np.int64),
+            1,
+            np.full(n, args["dt"]),
+            np.full(n, args["t_end"]),
+            np.zeros(n, dtype=np.bool_),
+            np.full(n, args["max_steps"], dtype=np.int64),
+            np.empty((n, 10)),
+        )
+
+
+def _tiny_args() -> dict:
+    """Engine arguments of a 1 s locked slide of a small car (for :func:`warm_cache`)."""
+    zl, zs = pack_lines([], [])
+    return dict(
+        s0=np.array([0.0, 0.0, 0.0, 100.0, 0.0, 0.0]),
+        mass=5.0,
+        inertia=20000.0,
+        px=np.array([50.0, 50.0, -50.0, -50.0]),
+        py=np.array([-30.0, 30.0, -30.0, 30.0]),
+        loads=np.full(4, 500.0),
+        c_rad=np.full(4, 8000.0),
+        steer=np.zeros((1, 4)),
+        te=np.full((1, 4), -100.0),
+        kv=np.zeros((1, 4, 1)),
+        kmu=np.full((1, 4, 1), 0.7),
+        nk=np.ones((1, 4), dtype=np.int64),
+        zlines=zl,
+        zside=zs,
+        dt=0.01,
+        t_end=1.0,
+        to_rest=False,
+        max_steps=100,
+        rows=101,
+    )

@@ -48,17 +48,19 @@ import math
 from dataclasses import dataclass
 from typing import NamedTuple
 
-import numba
 import numpy as np
+from numpy.typing import ArrayLike
 
 from masslib import limits, validate
+from masslib.physics import _kernels
 from masslib.units import RAD_PER_DEG, in_s_to_mph, mph_to_in_s
 
-#: β at which the lateral force saturates (eq 3-20: the line C·α/3).
-BETA_SATURATION = 3.0
+#: β at which the lateral force saturates (eq 3-20: the line C·α/3); its home is
+#: :mod:`masslib.physics._kernels`, beside the one compiled copy of eq 3-22.
+BETA_SATURATION: float = _kernels.BETA_SATURATION
 
 
-def lateral_force_ratio(beta):
+def lateral_force_ratio(beta: ArrayLike) -> float | np.ndarray:
     """Lateral force as a fraction of the available friction, F_L/F_max.
 
     Eq 3-22 with the errata correction (the cubic term is β³/27)::
@@ -75,14 +77,18 @@ def lateral_force_ratio(beta):
     -------
     float or numpy.ndarray
         F_L / F_max, odd in β, in [−1, 1]; f(3) = 1 and f′(3) = 0.
+
+    Notes
+    -----
+    Evaluated by the same compiled function the integrator uses
+    (:func:`masslib.physics._kernels.lateral_ratio`), so a plot of this
+    curve shows exactly the law TRAJECT runs.
     """
-    b = np.asarray(beta, dtype=float)
-    cubic = b - b * np.abs(b) / 3.0 + b**3 / 27.0
-    out = np.where(np.abs(b) < BETA_SATURATION, cubic, np.sign(b))
+    out = _kernels.lateral_ratio_array(beta)
     return out if out.ndim else float(out)
 
 
-def lateral_force_ratio_printed(beta):
+def lateral_force_ratio_printed(beta: ArrayLike) -> float | np.ndarray:
     """Eq 3-22 exactly as the text extraction prints it (β − β|β|/3 + β³).
 
     For teaching only: plot it beside :func:`lateral_force_ratio` to see why
@@ -116,7 +122,7 @@ class FrictionCurve:
     mu: tuple
     source: str = "tabulated"
 
-    def __post_init__(self):
+    def __post_init__(self) -> None:
         v = tuple(validate.within("speed_mph", s, limits.SPEED_MPH) for s in self.speed_mph)
         m = tuple(validate.within("mu", x, limits.MU) for x in self.mu)
         if len(v) < 1 or len(v) != len(m):
@@ -129,107 +135,35 @@ class FrictionCurve:
         object.__setattr__(self, "speed_mph", v)
         object.__setattr__(self, "mu", m)
 
-    def __call__(self, speed_mph):
+    def __call__(self, speed_mph: ArrayLike) -> np.ndarray:
         """μ_s at the given wheel speed(s) in mph."""
-        return np.interp(speed_mph, self.speed_mph, self.mu)
+        return np.interp(np.asarray(speed_mph, dtype=float), self.speed_mph, self.mu)
 
     @classmethod
     def linear(cls, mu: float, c_mu_s_per_in: float) -> "FrictionCurve":
         """The report's law μ(1 + C_μ|V|), clamped at zero, as a table."""
         mu = validate.within("mu", mu, limits.MU)
         c = validate.within("c_mu", c_mu_s_per_in, limits.C_MU_S_PER_IN)
-        if c == 0.0:
-            return cls((0.0,), (mu,), "linear law of eq 3-12")
-        v_zero_mph = min(in_s_to_mph(-1.0 / c), 200.0)
-        return cls(
-            (0.0, v_zero_mph),
-            (mu, mu * (1.0 + c * mph_to_in_s(v_zero_mph))),
-            "linear law of eq 3-12",
-        )
+        speeds, mus = linear_law_knots_mph(mu, c)
+        return cls(speeds, mus, "linear law of eq 3-12")
 
-    def knots_in_s(self):
+    def knots_in_s(self) -> tuple[np.ndarray, np.ndarray]:
         """(speeds in in/s, μ values) as numpy arrays, for the integrator."""
         return mph_to_in_s(np.asarray(self.speed_mph)), np.asarray(self.mu)
 
 
-@numba.njit(cache=True)
-def friction_table_mu(v_in_s, knots_v, knots_mu, n):
-    """μ_s at wheel speed ``v_in_s`` from the first ``n`` knots of a table."""
-    if n == 1 or v_in_s <= knots_v[0]:
-        return knots_mu[0]
-    if v_in_s >= knots_v[n - 1]:
-        return knots_mu[n - 1]
-    for k in range(1, n):
-        if v_in_s <= knots_v[k]:
-            f = (v_in_s - knots_v[k - 1]) / (knots_v[k] - knots_v[k - 1])
-            return knots_mu[k - 1] + f * (knots_mu[k] - knots_mu[k - 1])
-    return knots_mu[n - 1]
+def linear_law_knots_mph(mu: float, c_mu_s_per_in: float) -> tuple[tuple, tuple]:
+    """Knots (speeds in mph, μ values) of the linear law μ(1 + C_μ|V|) of eq 3-12.
 
-
-@numba.njit(cache=True)
-def tire_core(vx, vy, heading, load, mu_s, c_rad, te_pct):
-    """One wheel's forces; the compiled kernel behind :func:`tire_forces`.
-
-    All inputs in internal units: in/s, rad, lbf, speed-adjusted μ_s,
-    cornering stiffness in lbf/rad, tractive effort in percent.
-
-    Returns (F_C, F_L, α, Fx, Fy): circumferential and lateral force in the
-    wheel frame, slip angle, and the force resolved on the ground axes.
+    One knot for C_μ = 0; otherwise two, the second where the law reaches
+    zero (or at 200 mph), its value clamped at zero against rounding.  The
+    inputs are not checked here (see :meth:`FrictionCurve.linear`).
     """
-    ch = math.cos(heading)
-    sh = math.sin(heading)
-    v_c = vx * ch + vy * sh  # forward component of the contact-patch velocity
-    v_l = -vx * sh + vy * ch  # leftward component
-    if v_c != 0.0:
-        alpha = -math.atan(v_l / v_c)  # eq 3-14 reduced to |α| ≤ π/2
-    elif v_l > 0.0:
-        alpha = -0.5 * math.pi
-    elif v_l < 0.0:
-        alpha = 0.5 * math.pi
-    else:
-        alpha = 0.0
-    fmax = mu_s * load
-    speed = math.sqrt(vx * vx + vy * vy)
-    if fmax <= 0.0:
-        return 0.0, 0.0, alpha, 0.0, 0.0
-    if te_pct <= -100.0:
-        # Locked wheel: a full slide, μ_s·W straight against the velocity.
-        if speed == 0.0:
-            return 0.0, 0.0, alpha, 0.0, 0.0
-        fx = -fmax * vx / speed
-        fy = -fmax * vy / speed
-        return fx * ch + fy * sh, -fx * sh + fy * ch, alpha, fx, fy
-    if te_pct >= 100.0:
-        # Spinning wheel: the whole circle goes to traction, F_L → 0.
-        return fmax, 0.0, alpha, fmax * ch, fmax * sh
-    request = abs(te_pct) / 100.0 * fmax
-    if te_pct > 0.0:
-        fc = request  # driving: forward whatever the motion (limit μW)
-    elif te_pct < 0.0:
-        limit = fmax * math.cos(alpha)  # braking limit μW cos α
-        mag = request if request < limit else limit
-        if v_c > 0.0:
-            fc = -mag
-        elif v_c < 0.0:
-            fc = mag
-        else:
-            fc = 0.0
-    else:
-        fc = 0.0
-    remaining_sq = fmax * fmax - fc * fc
-    remaining = math.sqrt(remaining_sq) if remaining_sq > 0.0 else 0.0
-    if remaining > 0.0 and v_l != 0.0:
-        beta = c_rad * abs(alpha) / remaining  # eq 3-21, magnitude
-        if beta < 3.0:
-            ratio = beta - beta * beta / 3.0 + beta * beta * beta / 27.0  # eq 3-22 corrected
-        else:
-            ratio = 1.0  # eq 3-19: full slide
-        # The lateral force opposes the lateral velocity whatever the sign of
-        # α: a wheel moving backwards has the α-to-force sign reversed.
-        fl = -remaining * ratio if v_l > 0.0 else remaining * ratio
-    else:
-        fl = 0.0
-    return fc, fl, alpha, fc * ch - fl * sh, fc * sh + fl * ch
+    if c_mu_s_per_in == 0.0:
+        return (0.0,), (mu,)
+    v_zero_mph = min(in_s_to_mph(-1.0 / c_mu_s_per_in), 200.0)
+    end = max(0.0, mu * (1.0 + c_mu_s_per_in * mph_to_in_s(v_zero_mph)))
+    return (0.0, v_zero_mph), (mu, end)
 
 
 class TireForces(NamedTuple):
@@ -240,7 +174,7 @@ class TireForces(NamedTuple):
     slip_angle_rad: float
 
 
-def speed_adjusted_mu(mu, c_mu_s_per_in, wheel_speed_in_s):
+def speed_adjusted_mu(mu: float, c_mu_s_per_in: float, wheel_speed_in_s: ArrayLike) -> np.ndarray:
     """Eq 3-12: μ_s = μ(1 + C_μ|V_w|), clamped at zero.
 
     Parameters
@@ -257,14 +191,14 @@ def speed_adjusted_mu(mu, c_mu_s_per_in, wheel_speed_in_s):
 
 
 def tire_forces(
-    vx_in_s,
-    vy_in_s,
-    wheel_heading_rad,
-    normal_load_lbf,
-    mu,
-    c_mu_s_per_in,
-    cornering_stiffness_lbf_per_deg,
-    tractive_effort_pct,
+    vx_in_s: float,
+    vy_in_s: float,
+    wheel_heading_rad: float,
+    normal_load_lbf: float,
+    mu: float,
+    c_mu_s_per_in: float,
+    cornering_stiffness_lbf_per_deg: float,
+    tractive_effort_pct: float,
 ) -> TireForces:
     """Forces on one tire from its contact-patch velocity (eqs 3-12 … 3-22).
 
@@ -303,6 +237,9 @@ def tire_forces(
         "cornering_stiffness_lbf_per_deg", cornering_stiffness_lbf_per_deg, "lbf/deg"
     )
     te = validate.within("tractive_effort_pct", tractive_effort_pct, limits.TRACTIVE_EFFORT_PCT)
-    mu_s = float(speed_adjusted_mu(m, c, math.hypot(vx, vy)))
-    fc, fl, alpha, _, _ = tire_core(vx, vy, hd, w, mu_s, cs / RAD_PER_DEG, te)
+    speed = math.sqrt(vx * vx + vy * vy)
+    mu_s = float(speed_adjusted_mu(m, c, speed))
+    fc, fl, alpha, _, _ = _kernels.wheel_force(
+        vx, vy, speed, math.cos(hd), math.sin(hd), w, mu_s, cs / RAD_PER_DEG, te, True
+    )
     return TireForces(fc, fl, alpha)

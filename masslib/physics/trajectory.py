@@ -28,7 +28,7 @@ import numpy as np
 
 from masslib import limits, validate
 from masslib.physics import _kernels as _engine
-from masslib.physics.tire import FrictionCurve
+from masslib.physics.tire import FrictionCurve, linear_law_knots_mph
 from masslib.physics.vehicle import Vehicle
 from masslib.units import G_IN_S2, IN_PER_FT, RAD_PER_DEG, ft_to_in, in_s_to_mph, mph_to_in_s
 
@@ -36,6 +36,8 @@ from masslib.units import G_IN_S2, IN_PER_FT, RAD_PER_DEG, ft_to_in, in_s_to_mph
 MAX_SLIDE_TIME_S = limits.MAX_SLIDE_TIME_S
 MIN_STEPS_IN_MOTION = limits.MIN_STEPS_IN_MOTION
 MAX_DT_S = limits.MAX_DT_S
+MIN_DT_S = limits.MIN_DT_S
+MAX_STEPS = limits.MAX_STEPS
 
 
 @dataclass(frozen=True)
@@ -128,8 +130,66 @@ class Trajectory:
         )
 
 
+def _ok(x: float, lim: limits.Range) -> bool:
+    """True when the finite float ``x`` lies in ``lim`` (the fast path of the checks)."""
+    if not math.isfinite(x):
+        return False
+    if x < lim.lo or (lim.lo_open and x == lim.lo):
+        return False
+    return not (x > lim.hi or (lim.hi_open and x == lim.hi))
+
+
+def _within(name: str, value, lim: limits.Range) -> float:
+    """:func:`masslib.validate.within` with a fast path for a plain number inside ``lim``."""
+    if isinstance(value, (float, int)):
+        x = float(value)
+        if _ok(x, lim):
+            return x
+    return validate.within(name, value, lim)
+
+
+def _finite(name: str, value, unit: str) -> float:
+    """:func:`masslib.validate.finite` with a fast path for a plain finite number."""
+    if isinstance(value, (float, int)):
+        x = float(value)
+        if math.isfinite(x):
+            return x
+    return validate.finite(name, value, unit)
+
+
+def _per_wheel(name: str, value, lim: limits.Range) -> tuple:
+    """:func:`masslib.validate.per_wheel_within`, with a fast path for plain numbers.
+
+    A plain number or a 4-sequence of plain numbers inside ``lim`` is
+    accepted without building error texts; anything else goes through
+    :mod:`masslib.validate`, which raises with the usual message.
+    """
+    if isinstance(value, (float, int)):
+        x = float(value)
+        if _ok(x, lim):
+            return (x, x, x, x)
+    elif isinstance(value, (tuple, list)) and len(value) == 4:
+        a, b, c, d = value
+        if (
+            isinstance(a, (float, int))
+            and isinstance(b, (float, int))
+            and isinstance(c, (float, int))
+            and isinstance(d, (float, int))
+        ):
+            vals = (float(a), float(b), float(c), float(d))
+            if _ok(vals[0], lim) and _ok(vals[1], lim) and _ok(vals[2], lim) and _ok(vals[3], lim):
+                return vals
+    return validate.per_wheel_within(name, value, lim)
+
+
+def _linear_knots_in_s(mu: float, c_mu: float) -> tuple:
+    """Knots (in/s, μ) of eq 3-12's linear law, as :meth:`FrictionCurve.linear` tabulates it."""
+    speeds, mus = linear_law_knots_mph(mu, c_mu)
+    return tuple(mph_to_in_s(v) for v in speeds), mus
+
+
 def _friction_tables(mu, c_mu, name):
-    """Per-wheel friction laws → list of 4 (speeds in/s, μ) knot arrays."""
+    """Per-wheel friction laws → list of 4 (speeds in/s, μ) knot sequences."""
     if isinstance(mu, FrictionCurve):
         cm = validate.per_wheel(
             f"{name}c_mu", c_mu if c_mu is not None else 0.0, "s/in", -0.01, 0.0
@@ -149,54 +209,51 @@ def _friction_tables(mu, c_mu, name):
             else FrictionCurve.linear(m, c_mu or 0.0).knots_in_s()
             for m in mu
         ]
-    mus = validate.per_wheel_within(f"{name}mu", mu, limits.MU)
-    cms = validate.per_wheel_within(
-        f"{name}c_mu", 0.0 if c_mu is None else c_mu, limits.C_MU_S_PER_IN
-    )
-    return [FrictionCurve.linear(m, c).knots_in_s() for m, c in zip(mus, cms)]
+    mus = _per_wheel(f"{name}mu", mu, limits.MU)
+    cms = _per_wheel(f"{name}c_mu", 0.0 if c_mu is None else c_mu, limits.C_MU_S_PER_IN)
+    if mus[1:] == mus[:-1] and cms[1:] == cms[:-1]:
+        return [_linear_knots_in_s(mus[0], cms[0])] * 4
+    return [_linear_knots_in_s(m, c) for m, c in zip(mus, cms)]
+
+
+def _boundary(tag: str, boundary_ft, x0_in: float, y0_in: float) -> tuple:
+    """A zone's boundary line in inches and the side of it that is *not* the start's."""
+    (x1, y1), (x2, y2) = boundary_ft
+    p = [ft_to_in(_finite(f"{tag}boundary_ft", q, "ft")) for q in (x1, y1, x2, y2)]
+    if math.hypot(p[2] - p[0], p[3] - p[1]) < 1e-6:
+        raise validate.InputError(
+            f"{tag}boundary_ft: the two points coincide; give two "
+            f"distinct points (ft) on the boundary line"
+        )
+    cross = (p[2] - p[0]) * (y0_in - p[1]) - (p[3] - p[1]) * (x0_in - p[0])
+    if cross == 0.0:
+        raise validate.InputError(
+            f"{tag}boundary_ft passes through the start position; "
+            f"the start c.g. must lie on one side of it"
+        )
+    return ((p[0], p[1]), (p[2], p[3])), -math.copysign(1.0, cross)
 
 
 def _zone_arrays(vehicle, base, zones, x0_in, y0_in):
     """Build the [zone, wheel] parameter arrays for the engine."""
     all_zones = [base] + list(zones)
-    nz = len(all_zones)
-    steer = np.zeros((nz, 4))
-    te = np.zeros((nz, 4))
-    tables = []
+    steer, te, tables = [], [], []
     rear = vehicle.rear_steer_deg
     lines, sides = [], []
     prev = None
     for k, z in enumerate(all_zones):
         tag = "" if k == 0 else f"zones[{k - 1}]."
         if k > 0:
-            (x1, y1), (x2, y2) = z.boundary_ft
-            p = [ft_to_in(validate.finite(f"{tag}boundary_ft", q, "ft")) for q in (x1, y1, x2, y2)]
-            if math.hypot(p[2] - p[0], p[3] - p[1]) < 1e-6:
-                raise validate.InputError(
-                    f"{tag}boundary_ft: the two points coincide; give two "
-                    f"distinct points (ft) on the boundary line"
-                )
-            cross = (p[2] - p[0]) * (y0_in - p[1]) - (p[3] - p[1]) * (x0_in - p[0])
-            if cross == 0.0:
-                raise validate.InputError(
-                    f"{tag}boundary_ft passes through the start position; "
-                    f"the start c.g. must lie on one side of it"
-                )
-            lines.append(((p[0], p[1]), (p[2], p[3])))
-            sides.append(-math.copysign(1.0, cross))
-        sd = z["steer_deg"] if k == 0 else (z.steer_deg if z.steer_deg is not None else None)
-        st = (
-            prev[0]
-            if sd is None
-            else validate.per_wheel_within(f"{tag}steer_deg", sd, limits.STEER_DEG)
-        )
+            line, side = _boundary(tag, z.boundary_ft, x0_in, y0_in)
+            lines.append(line)
+            sides.append(side)
+        sd = z["steer_deg"] if k == 0 else z.steer_deg
+        st = prev[0] if sd is None else _per_wheel(f"{tag}steer_deg", sd, limits.STEER_DEG)
         td = z["tractive_effort_pct"] if k == 0 else z.tractive_effort_pct
         tr = (
             prev[1]
             if td is None
-            else validate.per_wheel_within(
-                f"{tag}tractive_effort_pct", td, limits.TRACTIVE_EFFORT_PCT
-            )
+            else _per_wheel(f"{tag}tractive_effort_pct", td, limits.TRACTIVE_EFFORT_PCT)
         )
         zm = z["mu"] if k == 0 else z.mu
         zc = z["c_mu"] if k == 0 else z.c_mu
@@ -210,54 +267,86 @@ def _zone_arrays(vehicle, base, zones, x0_in, y0_in):
         prev = (st, tr, tab)
         # front wheels steer as given; the rear wheels also carry the rear-axle
         # rotation for damage (eqs 3-2 ... 3-4)
-        steer[k] = [st[0], st[1], st[2] + rear, st[3] + rear]
-        te[k] = tr
+        steer.append((st[0], st[1], st[2] + rear, st[3] + rear))
+        te.append(tr)
         tables.append(tab)
+    # knot tables padded with zeros to the longest (the padding is never read); built
+    # as flat lists, which numpy converts much faster than nested ones
+    nz = len(tables)
     K = max(len(v) for tab in tables for v, _ in tab)
-    kv = np.zeros((nz, 4, K))
-    kmu = np.zeros((nz, 4, K))
-    nk = np.zeros((nz, 4), dtype=np.int64)
-    for k, tab in enumerate(tables):
-        for i, (v, m) in enumerate(tab):
-            kv[k, i, : len(v)] = v
-            kmu[k, i, : len(m)] = m
-            nk[k, i] = len(v)
+    pad = [0.0] * K
+    flat_v: list = []
+    flat_mu: list = []
+    counts = []
+    for tab in tables:
+        for v, m in tab:
+            flat_v.extend(v)
+            flat_v.extend(pad[len(v) :])
+            flat_mu.extend(m)
+            flat_mu.extend(pad[len(m) :])
+            counts.append(len(v))
+    kv = np.array(flat_v, dtype=float).reshape(nz, 4, K)
+    kmu = np.array(flat_mu, dtype=float).reshape(nz, 4, K)
+    nk = np.array(counts, dtype=np.int64).reshape(nz, 4)
+    st = np.array([x for row in steer for x in row], dtype=float).reshape(nz, 4)
+    tr = np.array([x for row in te for x in row], dtype=float).reshape(nz, 4)
     zl, zs = _engine.pack_lines(lines, sides)
-    return steer * RAD_PER_DEG, te, kv, kmu, nk, zl, zs
+    return st * RAD_PER_DEG, tr, kv, kmu, nk, zl, zs
+
+
+def _step(dt_s, motion_s: float, t_end: float) -> float:
+    """Check the step against the motion: at least MIN_DT_S, 20 steps, MAX_STEPS at most."""
+    dt_max = min(MAX_DT_S, motion_s / MIN_STEPS_IN_MOTION)
+    dt_min = max(MIN_DT_S, t_end / MAX_STEPS)
+    if dt_min > dt_max:
+        raise validate.InputError(
+            f"t_end_s = {t_end:g} s is too short to cut into {MIN_STEPS_IN_MOTION} steps of at "
+            f"least dt_s = {MIN_DT_S:g} s; accepted range "
+            f"[{MIN_STEPS_IN_MOTION * MIN_DT_S:g}, {limits.T_END_S.hi:g}] s"
+        )
+    return validate.in_range("dt_s", dt_s, "s (for this motion)", dt_min, dt_max)
 
 
 def prepare(
-    vehicle,
+    vehicle: Vehicle,
     *,
-    speed_mph,
-    heading_deg,
-    velocity_direction_deg=None,
-    yaw_rate_deg_s=0.0,
-    x_ft=0.0,
-    y_ft=0.0,
-    steer_deg=(0, 0, 0, 0),
-    tractive_effort_pct=(0, 0, 0, 0),
-    mu=0.75,
-    c_mu=0.0,
-    zones=None,
-    dt_s=0.01,
-    t_end_s=None,
-):
-    """Check every input and build the engine's arguments (see :func:`simulate`)."""
+    speed_mph: float,
+    heading_deg: float,
+    velocity_direction_deg: float | None = None,
+    yaw_rate_deg_s: float = 0.0,
+    x_ft: float = 0.0,
+    y_ft: float = 0.0,
+    steer_deg: object = (0, 0, 0, 0),
+    tractive_effort_pct: object = (0, 0, 0, 0),
+    mu: object = 0.75,
+    c_mu: object = 0.0,
+    zones: list | None = None,
+    dt_s: float = 0.01,
+    t_end_s: float | None = None,
+) -> dict:
+    """Check every input and build the engine's arguments (see :func:`simulate`).
+
+    Returns
+    -------
+    dict
+        The arguments of :func:`masslib.physics._kernels.integrate` in
+        internal units (``s0``, ``mass``, …, ``max_steps``; the zone count is
+        ``steer.shape[0]``) and ``rows``, the history rows to start with.
+    """
     if not isinstance(vehicle, Vehicle):
         raise validate.InputError(
             f"vehicle must be a masslib.physics.vehicle.Vehicle, got {type(vehicle).__name__}"
         )
-    v0 = validate.within("speed_mph", speed_mph, limits.SPEED_MPH)
-    hd = validate.finite("heading_deg", heading_deg, "deg")
+    v0 = _within("speed_mph", speed_mph, limits.SPEED_MPH)
+    hd = _finite("heading_deg", heading_deg, "deg")
     vd = (
         hd
         if velocity_direction_deg is None
-        else validate.finite("velocity_direction_deg", velocity_direction_deg, "deg")
+        else _finite("velocity_direction_deg", velocity_direction_deg, "deg")
     )
-    yr = validate.within("yaw_rate_deg_s", yaw_rate_deg_s, limits.YAW_RATE_DEG_S)
-    x0 = ft_to_in(validate.within("x_ft", x_ft, limits.SCENE_POSITION_FT))
-    y0 = ft_to_in(validate.within("y_ft", y_ft, limits.SCENE_POSITION_FT))
+    yr = _within("yaw_rate_deg_s", yaw_rate_deg_s, limits.YAW_RATE_DEG_S)
+    x0 = ft_to_in(_within("x_ft", x_ft, limits.SCENE_POSITION_FT))
+    y0 = ft_to_in(_within("y_ft", y_ft, limits.SCENE_POSITION_FT))
     zones = list(zones or [])
     for k, z in enumerate(zones):
         if not isinstance(z, Zone):
@@ -270,63 +359,72 @@ def prepare(
         "mu": mu,
         "c_mu": c_mu,
     }
-    arrays = _zone_arrays(vehicle, base, zones, x0, y0)
+    steer, te, kv, kmu, nk, zlines, zside = _zone_arrays(vehicle, base, zones, x0, y0)
     to_rest = t_end_s is None
+    vin = mph_to_in_s(v0)
     if to_rest:
         t_end = MAX_SLIDE_TIME_S
-        mu_max = max(float(np.max(arrays[3])), 0.05)
-        motion_s = max(mph_to_in_s(v0) / (mu_max * G_IN_S2), 0.2)
+        mu_max = max(max(kmu.ravel().tolist()), 0.05)
+        motion_s = max(vin / (mu_max * G_IN_S2), 0.2)
     else:
-        t_end = validate.within("t_end_s", t_end_s, limits.T_END_S)
+        t_end = _within("t_end_s", t_end_s, limits.T_END_S)
         motion_s = t_end
-    dt_max = min(MAX_DT_S, motion_s / MIN_STEPS_IN_MOTION)
-    dt = validate.in_range("dt_s", dt_s, "s (for this motion)", 0.0, dt_max, lo_open=True)
+    dt = _step(dt_s, motion_s, t_end)
     vrad = vd * RAD_PER_DEG
-    vin = mph_to_in_s(v0)
     s0 = np.array(
         [x0, y0, hd * RAD_PER_DEG, vin * math.cos(vrad), vin * math.sin(vrad), yr * RAD_PER_DEG]
     )
     c_rad = np.array(vehicle.cornering_stiffness_lbf_per_deg) / RAD_PER_DEG
     pos = vehicle.wheel_positions_in()
     max_steps = int(math.ceil(t_end / dt - 1e-9))
+    # history rows to start with: the whole run when its length is known, else
+    # the time of a full-friction stop with a margin (the buffers double when full)
+    rows = max_steps + 1 if not to_rest else min(max_steps + 1, int(2.0 * motion_s / dt) + 32)
     return dict(
         s0=s0,
-        mass=vehicle.mass,
-        inertia=vehicle.yaw_inertia,
-        px=pos[:, 0].copy(),
-        py=pos[:, 1].copy(),
+        mass=float(vehicle.mass),
+        inertia=float(vehicle.yaw_inertia),
+        px=np.ascontiguousarray(pos[:, 0]),
+        py=np.ascontiguousarray(pos[:, 1]),
         loads=np.array(vehicle.normal_loads_lbf),
         c_rad=c_rad,
-        steer=arrays[0],
-        te=arrays[1],
-        kv=arrays[2],
-        kmu=arrays[3],
-        nk=arrays[4],
-        zlines=arrays[5],
-        zside=arrays[6],
+        steer=steer,
+        te=te,
+        kv=kv,
+        kmu=kmu,
+        nk=nk,
+        zlines=zlines,
+        zside=zside,
         dt=dt,
         t_end=t_end,
         to_rest=to_rest,
         max_steps=max_steps,
+        rows=rows,
     )
 
 
+def run_engine(args: dict) -> tuple:
+    """Integrate the arguments of :func:`prepare` with histories: ``(t, S, D, W, code)``."""
+    t, S, D, W, _, code, _, _ = _engine.run_single(args)
+    return t, S, D, W, code
+
+
 def simulate(
-    vehicle,
+    vehicle: Vehicle,
     *,
-    speed_mph,
-    heading_deg,
-    velocity_direction_deg=None,
-    yaw_rate_deg_s=0.0,
-    x_ft=0.0,
-    y_ft=0.0,
-    steer_deg=(0, 0, 0, 0),
-    tractive_effort_pct=(0, 0, 0, 0),
-    mu=0.75,
-    c_mu=0.0,
-    zones=None,
-    dt_s=0.01,
-    t_end_s=None,
+    speed_mph: float,
+    heading_deg: float,
+    velocity_direction_deg: float | None = None,
+    yaw_rate_deg_s: float = 0.0,
+    x_ft: float = 0.0,
+    y_ft: float = 0.0,
+    steer_deg: object = (0, 0, 0, 0),
+    tractive_effort_pct: object = (0, 0, 0, 0),
+    mu: object = 0.75,
+    c_mu: object = 0.0,
+    zones: list | None = None,
+    dt_s: float = 0.01,
+    t_end_s: float | None = None,
 ) -> Trajectory:
     """Run TRAJECT for one vehicle (eq 3-8, RK4 at a fixed step).
 
@@ -356,8 +454,10 @@ def simulate(
     zones : list of Zone, optional
         Regions beyond straight boundaries with other inputs.
     dt_s : float
-        Integration step, s: > 0, at most 0.1 s and small enough to leave
-        at least 20 steps of motion.
+        Integration step, s: at least ``limits.MIN_DT_S`` (1e-4 s), at most
+        0.1 s, small enough to leave at least 20 steps of motion, and large
+        enough that the run takes at most ``limits.MAX_STEPS`` (1,000,000)
+        steps.
     t_end_s : float, optional
         Stop at this time (pre-crash analysis).  ``None`` runs to rest
         (post-crash), at most 60 s.
@@ -382,19 +482,22 @@ def simulate(
         dt_s=dt_s,
         t_end_s=t_end_s,
     )
-    t, S, D, W, _, code = _engine.integrate(**args)
+    t, S, D, W, code = run_engine(args)
     return _trajectory(vehicle, t, S, D, W, args["dt"], code)
 
 
+_REASONS = {
+    _engine.CODE_REST: "at rest",
+    _engine.CODE_T_END: "final time reached",
+    _engine.CODE_T_MAX: f"still moving after {MAX_SLIDE_TIME_S:g} s",
+}
+
+
 def _trajectory(vehicle, t, S, D, W, dt, code) -> Trajectory:
+    """A Trajectory in investigator units from the engine's histories (internal units)."""
     speed = np.hypot(S[:, 3], S[:, 4])
     vdir = np.degrees(np.arctan2(S[:, 4], S[:, 3]))
     vdir[speed == 0.0] = np.nan
-    reasons = {
-        _engine.CODE_REST: "at rest",
-        _engine.CODE_T_END: "final time reached",
-        _engine.CODE_T_MAX: f"still moving after {MAX_SLIDE_TIME_S:g} s",
-    }
     return Trajectory(
         vehicle=vehicle,
         t_s=t,
@@ -413,5 +516,5 @@ def _trajectory(vehicle, t, S, D, W, dt, code) -> Trajectory:
         wheel_zone=W[:, :, 3].astype(int),
         dt_s=dt,
         stopped=code == _engine.CODE_REST,
-        end_reason=reasons[int(code)],
+        end_reason=_REASONS[int(code)],
     )

@@ -12,50 +12,34 @@ How it is built
 * :func:`stack` pads and stacks the N argument sets into numpy arrays with
   the variant as the first axis: ``s0`` (N, 6), ``mass`` (N,), ``loads``
   (N, 4), ``steer`` (N, Z, 4), ``kv``/``kmu`` (N, Z, 4, K), …
-* :func:`run` integrates them with a **numba-compiled loop over the batch**
-  (``numba.prange``, so both cores work), not with numpy vectorisation over
-  the (N,) axis: each variant stops at its own rest time, so a numpy
-  version must keep masking finished variants through a branch-heavy tire
-  model, and it was slower.  Each variant applies the same RK4 step and the
-  same rest rules as :func:`masslib.physics._kernels.integrate`: the partial last
-  step at constant acceleration when the c.g. would stop inside the step,
-  the stop on a yaw reversal while nearly at rest, the speed/yaw
-  thresholds, the 60 s cap.  Only the histories are not stored (unless
-  asked for).
-* Two kernels for the state equation (eq 3-8): ``kernel="engine"`` calls
-  the single-run engine's own compiled ``_engine.rhs`` and is bit-for-bit
-  identical to :func:`masslib.physics.trajectory.simulate`; ``kernel="fast"``
-  is :func:`_rhs_fast`, the same formulas with the steer-angle
-  trigonometry precomputed and the slip-angle arctangent skipped where it
-  is not used (locked and spinning wheels), three to four times faster.
-  The fast kernel agrees with the engine to rounding (1e-12 or better) on
-  ordinary slides; a run that creeps to a stop at walking pace under
-  positive tractive effort can end one step earlier or later (the rest
-  rule's decision then hangs on the last bit), which is why ``"engine"``
-  is the default.  The fit and the Monte Carlo study use ``"fast"``.
+* :func:`run` hands them to :func:`masslib.physics._kernels.run_batch`
+  (through ``run_many``, which deals the variants to the threads in small
+  chunks), a numba-compiled loop over the batch (``numba.prange``, so both
+  cores work) that calls, for each variant, the very integration loop of a single
+  run (:func:`masslib.physics._kernels.integrate`) with its histories
+  switched off.  Same state equation, same RK4 step, same rest rules: a
+  batch variant ends bit for bit where :func:`masslib.physics.trajectory.simulate`
+  ends (tests/test_batch.py and tests/test_kernels.py check it).
+* ``kernel=`` ("engine" or "fast") is accepted for one more release and
+  ignored: the two kernels it chose between are now one.
 
-The batch kernel is cached by numba like the single-run engine and calls
-``_engine.rhs``, ``_engine.wheel_zone`` and ``tire.friction_table_mu``:
-numba does not notice edits to those callees, so after changing one delete
-``masslib/__pycache__/*.nbi`` and ``*.nbc`` (and keep :func:`_rhs_fast` in
-step with ``tire.tire_core``; tests/test_batch.py compares them).
-
-Results agree with :func:`masslib.physics.trajectory.simulate` to rounding
-(tests/test_batch.py checks 1e-9 relative).
+All compiled code is in :mod:`masslib.physics._kernels`, so numba's cache is
+invalidated as a whole by any edit of a kernel (see that module).
 """
 
 from __future__ import annotations
 
-import math
+from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
+from typing import Any
 
-import numba
 import numpy as np
+from numpy.typing import ArrayLike
 
 from masslib import limits, validate
 from masslib.physics import _kernels as _engine
 from masslib.physics import trajectory
-from masslib.physics.tire import friction_table_mu
+from masslib.physics.vehicle import Vehicle
 from masslib.units import IN_PER_FT, in_s_to_mph, mph_to_in_s
 
 #: Names of the inputs a variant may change (those of :func:`masslib.physics.trajectory.simulate`).
@@ -75,6 +59,8 @@ VARIANT_KEYS = (
     "dt_s",
     "t_end_s",
 )
+
+_VARIANT_KEY_SET = frozenset(VARIANT_KEYS)
 
 _STACK_KEYS = (
     "s0",
@@ -105,10 +91,16 @@ class BatchInputs:
 
     arrays: dict
 
-    def __len__(self):
+    def __len__(self) -> int:
         return int(self.arrays["s0"].shape[0])
 
-    def with_separation(self, *, speed_mph=None, velocity_direction_deg=None, yaw_rate_deg_s=None):
+    def with_separation(
+        self,
+        *,
+        speed_mph: ArrayLike | None = None,
+        velocity_direction_deg: ArrayLike | None = None,
+        yaw_rate_deg_s: ArrayLike | None = None,
+    ) -> BatchInputs:
         """A copy with new initial speeds, velocity directions and yaw rates.
 
         Each argument is a scalar or an (N,) array; ``None`` keeps the
@@ -190,13 +182,13 @@ class BatchResult:
     final_yaw_rate_deg_s: np.ndarray
     code: np.ndarray
     n_samples: np.ndarray
-    trajectories: list = None
+    trajectories: list | None = None
 
-    def __len__(self):
+    def __len__(self) -> int:
         return int(self.rest_heading_deg.shape[0])
 
 
-def stack(arg_sets) -> BatchInputs:
+def stack(arg_sets: Iterable[dict]) -> BatchInputs:
     """Stack engine arguments from :func:`masslib.physics.trajectory.prepare` into (N, …) arrays.
 
     Zone tables are padded to the largest zone count Z and knot count K of
@@ -230,19 +222,23 @@ def stack(arg_sets) -> BatchInputs:
         "to_rest": np.array([a["to_rest"] for a in arg_sets], dtype=np.bool_),
         "max_steps": np.array([a["max_steps"] for a in arg_sets], dtype=np.int64),
     }
+    # the zone tables, one group of equal zone and knot counts at a time
+    groups: dict = {}
     for j, a in enumerate(arg_sets):
-        z, k = a["steer"].shape[0], a["kv"].shape[2]
-        out["steer"][j, :z] = a["steer"]
-        out["te"][j, :z] = a["te"]
-        out["kv"][j, :z, :, :k] = a["kv"]
-        out["kmu"][j, :z, :, :k] = a["kmu"]
-        out["nk"][j, :z] = a["nk"]
-        out["zlines"][j, :z] = a["zlines"]
-        out["zside"][j, :z] = a["zside"]
+        groups.setdefault((a["steer"].shape[0], a["kv"].shape[2]), []).append(j)
+    for (z, k), idx in groups.items():
+        rows = np.array(idx)
+        sel = [arg_sets[j] for j in idx]
+        for key in ("steer", "te", "nk", "zlines", "zside"):
+            out[key][rows, :z] = np.stack([a[key] for a in sel])
+        for key in ("kv", "kmu"):
+            out[key][rows, :z, :, :k] = np.stack([a[key] for a in sel])
     return BatchInputs(out)
 
 
-def prepare_batch(vehicle, variants, **common) -> BatchInputs:
+def prepare_batch(
+    vehicle: Vehicle | None, variants: int | Sequence[dict], **common: Any
+) -> BatchInputs:
     """Check and stack N variants.
 
     Parameters
@@ -266,7 +262,7 @@ def prepare_batch(vehicle, variants, **common) -> BatchInputs:
     for j, var in enumerate(variants):
         kw = dict(common)
         kw.update(var)
-        bad = set(kw) - set(VARIANT_KEYS)
+        bad = kw.keys() - _VARIANT_KEY_SET
         if bad:
             raise validate.InputError(
                 f"variant {j}: unknown input(s) {sorted(bad)}; accepted "
@@ -280,386 +276,14 @@ def prepare_batch(vehicle, variants, **common) -> BatchInputs:
     return stack(sets)
 
 
-@numba.njit(cache=True)
-def _rhs_fast(
-    state, mass, inertia, px, py, loads, c_rad, cpsi, spsi, te, kv, kmu, nk, zlines, zside, nz
-):
-    """Eq 3-8 as in ``_engine.rhs`` with the tire model of ``tire.tire_core`` inlined.
-
-    Same formulas and branches; faster because the steer angles' sines and
-    cosines are precomputed, cos/sin(θ + ψ) come from the angle-addition
-    formulas, and the slip angle's arctangent is evaluated only for wheels
-    that need it (not for locked or spinning wheels).  Agrees with the
-    engine to rounding (tests/test_batch.py).
-    """
-    u, v, om = state[3], state[4], state[5]
-    c = math.cos(state[2])
-    s = math.sin(state[2])
-    fx_sum = 0.0
-    fy_sum = 0.0
-    moment = 0.0
-    for i in range(4):
-        rx = c * px[i] - s * py[i]
-        ry = s * px[i] + c * py[i]
-        z = _engine.wheel_zone(i, state[0], state[1], c, s, px, py, zlines, zside, nz)
-        vx = u - om * ry
-        vy = v + om * rx
-        speed = math.sqrt(vx * vx + vy * vy)
-        mu_s = friction_table_mu(speed, kv[z, i], kmu[z, i], nk[z, i])
-        cp = cpsi[z, i]
-        sp = spsi[z, i]
-        ch = c * cp - s * sp
-        sh = s * cp + c * sp
-        fmax = mu_s * loads[i]
-        tep = te[z, i]
-        fc = 0.0
-        fl = 0.0
-        fx = 0.0
-        fy = 0.0
-        if fmax <= 0.0:
-            pass
-        elif tep <= -100.0:
-            if speed > 0.0:
-                fx = -fmax * vx / speed
-                fy = -fmax * vy / speed
-                fc = fx * ch + fy * sh
-                fl = -fx * sh + fy * ch
-        elif tep >= 100.0:
-            fc = fmax
-            fx = fmax * ch
-            fy = fmax * sh
-        else:
-            v_c = vx * ch + vy * sh
-            v_l = -vx * sh + vy * ch
-            if v_c != 0.0:
-                alpha = -math.atan(v_l / v_c)
-            elif v_l > 0.0:
-                alpha = -0.5 * math.pi
-            elif v_l < 0.0:
-                alpha = 0.5 * math.pi
-            else:
-                alpha = 0.0
-            request = abs(tep) / 100.0 * fmax
-            if tep > 0.0:
-                fc = request
-            elif tep < 0.0:
-                limit = fmax * math.cos(alpha)
-                mag = request if request < limit else limit
-                if v_c > 0.0:
-                    fc = -mag
-                elif v_c < 0.0:
-                    fc = mag
-            remaining_sq = fmax * fmax - fc * fc
-            remaining = math.sqrt(remaining_sq) if remaining_sq > 0.0 else 0.0
-            if remaining > 0.0 and v_l != 0.0:
-                beta = c_rad[i] * abs(alpha) / remaining
-                if beta < 3.0:
-                    ratio = beta - beta * beta / 3.0 + beta * beta * beta / 27.0
-                else:
-                    ratio = 1.0
-                fl = -remaining * ratio if v_l > 0.0 else remaining * ratio
-            fx = fc * ch - fl * sh
-            fy = fc * sh + fl * ch
-        fx_sum += fx
-        fy_sum += fy
-        moment += px[i] * (fc * sp + fl * cp) - py[i] * (fc * cp - fl * sp)
-    return u, v, om, fx_sum / mass, fy_sum / mass, moment / inertia
+#: dtype of each stacked array handed to the compiled kernel (one specialisation only).
+_DTYPES: dict[str, type] = {k: np.float64 for k in _STACK_KEYS}
+_DTYPES.update(nk=np.int64, nz=np.int64, max_steps=np.int64, to_rest=np.bool_)
 
 
-@numba.njit(cache=True)
-def _rhs(
-    fast,
-    state,
-    mass,
-    inertia,
-    px,
-    py,
-    loads,
-    c_rad,
-    steer,
-    cpsi,
-    spsi,
-    te,
-    kv,
-    kmu,
-    nk,
-    zlines,
-    zside,
-    nz,
-    scratch,
-):
-    if fast:
-        return _rhs_fast(
-            state,
-            mass,
-            inertia,
-            px,
-            py,
-            loads,
-            c_rad,
-            cpsi,
-            spsi,
-            te,
-            kv,
-            kmu,
-            nk,
-            zlines,
-            zside,
-            nz,
-        )
-    return _engine.rhs(
-        state,
-        mass,
-        inertia,
-        px,
-        py,
-        loads,
-        c_rad,
-        steer,
-        te,
-        kv,
-        kmu,
-        nk,
-        zlines,
-        zside,
-        nz,
-        scratch,
-    )
-
-
-@numba.njit(cache=True)
-def _integrate_end(
-    fast,
-    s0,
-    mass,
-    inertia,
-    px,
-    py,
-    loads,
-    c_rad,
-    steer,
-    cpsi,
-    spsi,
-    te,
-    kv,
-    kmu,
-    nk,
-    zlines,
-    zside,
-    nz,
-    dt,
-    t_end,
-    to_rest,
-    max_steps,
-    out,
-):
-    """One variant: the loop of ``_engine.integrate`` keeping only the end state.
-
-    The rest rules are the engine's own (``_engine.rest_before_step`` and
-    ``_engine.rest_after_step``), so a batch run stops exactly where a single
-    run does.
-
-    ``out`` receives x, y, θ, u, v, Ω, time, path length (ft), code, samples.
-    """
-    tmp = np.empty(6)
-    k1 = np.empty(6)
-    k2 = np.empty(6)
-    k3 = np.empty(6)
-    k4 = np.empty(6)
-    scratch = np.empty((4, 4))
-    cur = s0.copy()
-    time = 0.0
-    code = _engine.CODE_T_MAX
-    dist = 0.0
-    n = 0
-    for n in range(max_steps + 1):
-        d = _rhs(
-            fast,
-            cur,
-            mass,
-            inertia,
-            px,
-            py,
-            loads,
-            c_rad,
-            steer,
-            cpsi,
-            spsi,
-            te,
-            kv,
-            kmu,
-            nk,
-            zlines,
-            zside,
-            nz,
-            scratch,
-        )
-        for j in range(6):
-            k1[j] = d[j]
-        if not to_rest and time >= t_end - 1e-12:
-            code = _engine.CODE_T_END
-            break
-        if n == max_steps:
-            break
-        h = dt
-        if not to_rest and time + h > t_end:
-            h = t_end - time
-        speed = math.sqrt(cur[3] * cur[3] + cur[4] * cur[4])
-        x_prev = cur[0] / IN_PER_FT
-        y_prev = cur[1] / IN_PER_FT
-        if to_rest:
-            status, hs = _engine.rest_before_step(cur, k1, h)
-            if status == 1:
-                code = _engine.CODE_REST
-                break
-            if status == 2:
-                time += hs
-                n += 1
-                dist += math.hypot(cur[0] / IN_PER_FT - x_prev, cur[1] / IN_PER_FT - y_prev)
-                code = _engine.CODE_REST
-                break
-        om_before = cur[5]
-        for j in range(6):
-            tmp[j] = cur[j] + 0.5 * h * k1[j]
-        d = _rhs(
-            fast,
-            tmp,
-            mass,
-            inertia,
-            px,
-            py,
-            loads,
-            c_rad,
-            steer,
-            cpsi,
-            spsi,
-            te,
-            kv,
-            kmu,
-            nk,
-            zlines,
-            zside,
-            nz,
-            scratch,
-        )
-        for j in range(6):
-            k2[j] = d[j]
-            tmp[j] = cur[j] + 0.5 * h * k2[j]
-        d = _rhs(
-            fast,
-            tmp,
-            mass,
-            inertia,
-            px,
-            py,
-            loads,
-            c_rad,
-            steer,
-            cpsi,
-            spsi,
-            te,
-            kv,
-            kmu,
-            nk,
-            zlines,
-            zside,
-            nz,
-            scratch,
-        )
-        for j in range(6):
-            k3[j] = d[j]
-            tmp[j] = cur[j] + h * k3[j]
-        d = _rhs(
-            fast,
-            tmp,
-            mass,
-            inertia,
-            px,
-            py,
-            loads,
-            c_rad,
-            steer,
-            cpsi,
-            spsi,
-            te,
-            kv,
-            kmu,
-            nk,
-            zlines,
-            zside,
-            nz,
-            scratch,
-        )
-        for j in range(6):
-            k4[j] = d[j]
-            cur[j] += h / 6.0 * (k1[j] + 2.0 * k2[j] + 2.0 * k3[j] + k4[j])
-        time += h
-        dist += math.hypot(cur[0] / IN_PER_FT - x_prev, cur[1] / IN_PER_FT - y_prev)
-        if to_rest and _engine.rest_after_step(cur, speed, om_before):
-            n += 1
-            code = _engine.CODE_REST
-            break
-    for j in range(6):
-        out[j] = cur[j]
-    out[6] = time
-    out[7] = dist
-    out[8] = code
-    out[9] = n + 1
-
-
-@numba.njit(parallel=True, cache=True)
-def _run_batch(
-    fast,
-    s0,
-    mass,
-    inertia,
-    px,
-    py,
-    loads,
-    c_rad,
-    steer,
-    te,
-    kv,
-    kmu,
-    nk,
-    zlines,
-    zside,
-    nz,
-    dt,
-    t_end,
-    to_rest,
-    max_steps,
-    out,
-):
-    cpsi = np.cos(steer)
-    spsi = np.sin(steer)
-    for j in numba.prange(s0.shape[0]):
-        z = nz[j]
-        _integrate_end(
-            fast,
-            s0[j],
-            mass[j],
-            inertia[j],
-            px[j],
-            py[j],
-            loads[j],
-            c_rad[j],
-            steer[j, :z],
-            cpsi[j, :z],
-            spsi[j, :z],
-            te[j, :z],
-            kv[j, :z],
-            kmu[j, :z],
-            nk[j, :z],
-            zlines[j, :z],
-            zside[j, :z],
-            z,
-            dt[j],
-            t_end[j],
-            to_rest[j],
-            max_steps[j],
-            out[j],
-        )
+def _kernel_arrays(a: dict) -> list:
+    """The stacked arrays in the kernel's order, as C-contiguous writable arrays of one dtype."""
+    return [np.require(a[k], dtype=_DTYPES[k], requirements=("C", "W")) for k in _STACK_KEYS]
 
 
 def run(inputs: BatchInputs, *, histories: bool = False, kernel: str = "engine") -> BatchResult:
@@ -671,29 +295,42 @@ def run(inputs: BatchInputs, *, histories: bool = False, kernel: str = "engine")
         From :func:`prepare_batch` or :func:`stack`.
     histories : bool
         Also return the full :class:`~masslib.physics.trajectory.Trajectory` of each
-        variant (runs the single-run engine per variant; slower, for plots).
+        variant (one single run per variant, with histories; slower, for plots).
         Called through :func:`simulate_batch` the trajectories carry their
         vehicles; called directly, ``Trajectory.vehicle`` is a stand-in
         holding only the mass and yaw inertia (enough for the energy).
-    kernel : {"fast", "engine"}
-        ``"engine"`` calls the single-run engine's own compiled state
-        equation (``_engine.rhs``) and is bit-for-bit identical to
-        :func:`masslib.physics.trajectory.simulate` (default); ``"fast"`` uses the
-        equivalent :func:`_rhs_fast`, three to four times faster, equal to
-        rounding (see the module docstring for the one exception).
+    kernel : {"engine", "fast"}
+        Ignored, kept for one release: there is one kernel now, the
+        single-run engine's own (:func:`masslib.physics._kernels.integrate`),
+        so every batch result equals :func:`masslib.physics.trajectory.simulate`
+        bit for bit.  Any other value raises :class:`~masslib.validate.InputError`.
     """
     if kernel not in ("fast", "engine"):
-        raise validate.InputError(f"kernel = {kernel!r}: give 'fast' or 'engine'")
-    a = inputs.arrays
+        raise validate.InputError(
+            f"kernel = {kernel!r}: give 'fast' or 'engine' (both ignored: there is one kernel)"
+        )
+    arrays = dict(zip(_STACK_KEYS, _kernel_arrays(inputs.arrays)))
     n = len(inputs)
+    P = _engine.pack_models(*[arrays[k] for k in _engine.MODEL_KEYS])
+    K = int(arrays["kv"].shape[3])
     out = np.empty((n, 10))
-    _run_batch(kernel == "fast", *(a[k] for k in _STACK_KEYS), out)
+    _engine.run_many(
+        arrays["s0"],
+        P,
+        arrays["nz"],
+        K,
+        arrays["dt"],
+        arrays["t_end"],
+        arrays["to_rest"],
+        arrays["max_steps"],
+        out,
+    )
     speed = np.hypot(out[:, 3], out[:, 4])
     code = out[:, 8].astype(np.int64)
     res = BatchResult(
         rest_position_ft=out[:, 0:2] / IN_PER_FT,
         rest_heading_deg=np.degrees(out[:, 2]),
-        distance_ft=out[:, 7].copy(),
+        distance_ft=out[:, 7] / IN_PER_FT,
         rest_time_s=out[:, 6].copy(),
         stopped=code == _engine.CODE_REST,
         final_speed_mph=in_s_to_mph(speed),
@@ -702,34 +339,26 @@ def run(inputs: BatchInputs, *, histories: bool = False, kernel: str = "engine")
         n_samples=out[:, 9].astype(np.int64),
     )
     if histories:
-        res.trajectories = [_history(a, j) for j in range(n)]
+        res.trajectories = [_history(arrays, P[j], K, j, int(res.n_samples[j])) for j in range(n)]
     return res
 
 
-def _history(a, j):
-    z = int(a["nz"][j])
-    t, S, D, W, _, code = _engine.integrate(
+def _history(a: dict, P: np.ndarray, K: int, j: int, rows: int) -> trajectory.Trajectory:
+    """The single-run engine with histories on variant ``j`` (model array ``P``)."""
+    t, S, D, W, _, code, _, _ = _engine.integrate(
         a["s0"][j],
-        a["mass"][j],
-        a["inertia"][j],
-        a["px"][j],
-        a["py"][j],
-        a["loads"][j],
-        a["c_rad"][j],
-        a["steer"][j, :z].copy(),
-        a["te"][j, :z].copy(),
-        a["kv"][j, :z].copy(),
-        a["kmu"][j, :z].copy(),
-        a["nk"][j, :z].copy(),
-        a["zlines"][j, :z].copy(),
-        a["zside"][j, :z].copy(),
-        a["dt"][j],
-        a["t_end"][j],
+        P,
+        int(a["nz"][j]),
+        K,
+        float(a["dt"][j]),
+        float(a["t_end"][j]),
         bool(a["to_rest"][j]),
         int(a["max_steps"][j]),
+        True,
+        rows,
     )
     return trajectory._trajectory(
-        _VehicleStub(a["mass"][j], a["inertia"][j]), t, S, D, W, a["dt"][j], code
+        _VehicleStub(a["mass"][j], a["inertia"][j]), t, S, D, W, float(a["dt"][j]), code
     )
 
 
@@ -743,9 +372,16 @@ class _VehicleStub:
 
 
 def simulate_batch(
-    vehicle, variants, *, histories: bool = False, kernel: str = "engine", **common
+    vehicle: Vehicle | None,
+    variants: int | Sequence[dict],
+    *,
+    histories: bool = False,
+    kernel: str = "engine",
+    **common: Any,
 ) -> BatchResult:
     """Run N TRAJECT variants at once (see :func:`prepare_batch` for the arguments).
+
+    ``kernel`` is ignored (see :func:`run`); unknown values still raise.
 
     Examples
     --------
@@ -762,7 +398,7 @@ def simulate_batch(
     res = run(prepare_batch(vehicle, variants, **common), histories=histories, kernel=kernel)
     if histories:
         vs = variants if not isinstance(variants, (int, np.integer)) else [{}] * len(res)
-        for tr, var in zip(res.trajectories, vs):
+        for tr, var in zip(res.trajectories or [], vs):
             tr.vehicle = var.get("vehicle", vehicle)
     return res
 
