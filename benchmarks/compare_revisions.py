@@ -94,10 +94,14 @@ report(wall=len(var) / (w2 - w0), cpu=len(var) / (c2 - c0), unit="runs/s, checks
                                integrate_cpu=len(var) / (c2 - c1)))
 """,
     "montecarlo": """
-from masslib import uncertainty as u
-u.run_study(n=20, seed=0)
+import masslib
+if hasattr(masslib, "_compat"):  # issue 13 moved the broadside's study to the case
+    from masslib.cases.broadside_studies import broadside_study as study
+else:
+    from masslib.uncertainty import run_study as study
+study(n=20, seed=0)
 w0, c0 = clock()
-u.run_study(n=10000, seed=2026)
+study(n=10000, seed=2026)
 w1, c1 = clock()
 report(wall=w1 - w0, cpu=c1 - c0, unit="s for 10,000 samples")
 """,
@@ -117,7 +121,7 @@ for k, cell in enumerate(nb.cells):
     if not res.success:
         raise SystemExit(f"cell {k} failed: {res.error_in_exec or res.error_before_exec!r}")
     src = cell.source
-    if "build_chain(" in src:
+    if "chain(" in src and "chain = " in src:
         timed["chain cell"] = (w2 - w, c2 - c, k)
     if "run_study(" in src and "tornado=False" not in src:
         timed["study cell"] = (w2 - w, c2 - c, k)

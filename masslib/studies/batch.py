@@ -62,27 +62,10 @@ VARIANT_KEYS = (
 
 _VARIANT_KEY_SET = frozenset(VARIANT_KEYS)
 
-_STACK_KEYS = (
-    "s0",
-    "mass",
-    "inertia",
-    "px",
-    "py",
-    "loads",
-    "c_rad",
-    "steer",
-    "te",
-    "kv",
-    "kmu",
-    "nk",
-    "zlines",
-    "zside",
-    "nz",
-    "dt",
-    "t_end",
-    "to_rest",
-    "max_steps",
-)
+#: The stacked arrays of a batch: the initial state, the kernel's per-run
+#: model arrays (:data:`masslib.physics._kernels.MODEL_KEYS`) and the
+#: run controls.
+_STACK_KEYS = ("s0", *_engine.MODEL_KEYS, "nz", "dt", "t_end", "to_rest", "max_steps")
 
 
 @dataclass
