@@ -6,6 +6,7 @@ broadside    the report's broadside case, report values beside masslib's
 skidtest     the emulated June 1982 skid-test series (chapter VI)
 workstation  replay a MASS workstation session (chapter V)
 grading      graded exercises: grade, build, bundle (also python -m masslib.grading)
+warm         compile the TRAJECT kernels once (the README's start command runs it)
 
 Each command is one module of this package with a ``main(argv) -> int``.
 """
@@ -20,6 +21,7 @@ COMMANDS = {
     "skidtest": ("masslib.cli.skidtest", "emulated skid tests, Table 6-2 style (chapter VI)"),
     "workstation": ("masslib.cli.workstation", "replay a workstation session (chapter V)"),
     "grading": ("masslib.cli.grading", "graded exercises: grade, build, bundle"),
+    "warm": ("masslib.cli.warm", "compile the TRAJECT kernels once, ahead of the first lesson"),
 }
 
 
