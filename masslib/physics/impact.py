@@ -239,7 +239,11 @@ def recover_post_directions(*, mass, impact_speed_mph, heading_deg, post_speed_m
     m = _pair("mass", mass, limits.MASS_LBF_S2_IN)
     vo = _pair("impact_speed_mph", impact_speed_mph, limits.SPEED_MPH)
     th = _pair("heading_deg", heading_deg, unit="deg")
-    vt = _pair("post_speed_mph", post_speed_mph, limits.Range(0.0, 200.0, "mph", lo_open=True))
+    vt = _pair(
+        "post_speed_mph",
+        post_speed_mph,
+        limits.Range(0.0, limits.SPEED_MPH.hi, "mph", lo_open=True),
+    )
     p = [m[0] * c + m[1] * d for c, d in zip(_vec(vo[0], th[0]), _vec(vo[1], th[1]))]
     a = m[0] * mph_to_in_s(vt[0])
     b = m[1] * mph_to_in_s(vt[1])

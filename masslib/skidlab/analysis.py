@@ -52,7 +52,7 @@ import numpy as np
 import numpy.typing as npt
 from scipy import integrate
 
-from masslib import validate
+from masslib import limits, validate
 from masslib.physics.handcalc import drag_factor_from_skid
 from masslib.skidlab.record import (
     FT_PER_PULSE,
@@ -356,7 +356,7 @@ def analyze_record(
     rule on the 5 ms samples, as in the report.
     """
     speed = record.speed_mph if recorded_speed_mph is None else recorded_speed_mph
-    speed = validate.in_range("recorded_speed_mph", speed, "mph", 1.0, 200.0)
+    speed = validate.in_range("recorded_speed_mph", speed, "mph", 1.0, limits.SPEED_MPH.hi)
     alpha = validate.in_range("filter_alpha", filter_alpha, "", 0.0, 1.0, lo_open=True)
     if skid_length_ft is not None:
         skid_length_ft = validate.positive("skid_length_ft", skid_length_ft, "ft")
