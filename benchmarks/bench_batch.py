@@ -77,6 +77,28 @@ def main(argv=None):
     print(f"  ({load()}; numba threads {numba.get_num_threads()})")
     inputs, w_prep, c_prep = timed(lambda: batch.prepare_batch(None, var))
     print(f"  prepare (checks + stacking)   wall {w_prep:6.3f} s  CPU {c_prep:6.3f} s")
+    calls = []
+    real_prepare = batch.trajectory.prepare
+
+    def counted(*args, **kwargs):
+        calls.append(1)
+        return real_prepare(*args, **kwargs)
+
+    batch.trajectory.prepare = counted
+    try:
+        again, w_each, c_each = timed(lambda: batch.prepare_batch(None, var, fast_path=False))
+        n_each = len(calls)
+        calls.clear()
+        batch.prepare_batch(None, var)
+    finally:
+        batch.trajectory.prepare = real_prepare
+    same = all(np.array_equal(inputs.arrays[k], again.arrays[k]) for k in again.arrays)
+    print(
+        f"    fast path: {len(calls)} trajectory.prepare calls for {n} variants "
+        f"(one per group; {n / max(len(calls), 1):.0f} variants per call); "
+        f"per-variant path ({n_each} calls) wall {w_each:6.3f} s  CPU {c_each:6.3f} s; "
+        f"arrays equal: {same}"
+    )
     best = None
     for _ in range(3):  # the best of three: the other users' load comes and goes
         res, w_run, c_run = timed(lambda: batch.run(inputs))

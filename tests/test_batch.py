@@ -3,6 +3,7 @@
 import numpy as np
 import pytest
 
+from masslib import validate
 from masslib.cases import broadside
 from masslib.physics import trajectory
 from masslib.physics.tire import FrictionCurve
@@ -221,3 +222,224 @@ def test_run_accepts_stacked_arrays_of_other_dtypes():
     odd["loads"] = np.broadcast_to(odd["loads"][:1], odd["loads"].shape)
     res = batch.run(batch.BatchInputs(odd))
     assert np.array_equal(res.rest_position_ft, ref.rest_position_ft)
+
+
+# -- the fast path of prepare_batch (issue 13): groups of variants prepared together ----------
+
+
+def counting_prepare(monkeypatch):
+    """Count the calls of trajectory.prepare (the fast path makes one per group)."""
+    calls = []
+    real = trajectory.prepare
+
+    def prepare(*args, **kwargs):
+        calls.append(1)
+        return real(*args, **kwargs)
+
+    monkeypatch.setattr(trajectory, "prepare", prepare)
+    return calls
+
+
+def assert_same_bits(fast, slow):
+    """Every stacked array of ``fast`` equals ``slow``'s: keys, dtype, shape and bytes."""
+    assert list(fast.arrays) == list(slow.arrays)
+    for key, ref in slow.arrays.items():
+        got = fast.arrays[key]
+        assert got.dtype == ref.dtype and got.shape == ref.shape, key
+        assert np.array_equal(got, ref), key
+        assert got.tobytes() == ref.tobytes(), key  # also the sign of every zero
+
+
+CURVE = FrictionCurve((0.0, 20.0, 60.0), (0.9, 0.75, 0.6), "synthetic")
+EDGE = ((20.0, -50.0), (20.0, 50.0))  # a boundary 20 ft ahead of the start positions below
+SHAPES = [
+    # (mu rule, c_mu, zones, steer, tractive effort, dt_s, t_end_s): the inputs a group shares
+    ("plain", -0.0002, [], (-20.0, 0.0, 0.0, 0.0), (-100.0, -100.0, 0.0, 0.0), 0.01, None),
+    ("plain", 0.0, [], 0, -100, 0.01, None),
+    ("plain", (-0.0002, -0.0003, 0.0, -0.0001), [], (5, 0, 0, 0), (-100, 0, -60, 0), 0.01, None),
+    ("plain", -0.0004, [Zone(EDGE, mu=0.4)], 0.0, -100.0, 0.01, None),
+    ("plain", -0.0004, [Zone(EDGE, c_mu=-0.001)], 0.0, (-100, -100, 0, 0), 0.005, None),
+    ("plain", -0.0002, [Zone(EDGE, tractive_effort_pct=-100.0)], 10.0, 0.0, 0.01, None),
+    (
+        "plain",
+        -0.0002,
+        [Zone(EDGE, mu=(0.3, 0.3, 0.4, 0.4)), Zone(((40.0, -50.0), (40.0, 50.0)), steer_deg=5)],
+        0.0,
+        (-100, -100, 30, 30),
+        0.01,
+        None,
+    ),
+    ("plain", 0.0, [Zone(EDGE, mu=CURVE, c_mu=None)], 0.0, -60.0, 0.01, None),
+    ("plain", -0.0003, [], 0.0, (-100, -100, 0, 0), 0.01, 1.5),
+    ("plain", -0.0003, [Zone(EDGE, mu=0.3)], 0.0, -100.0, 0.02, 0.8),
+    ("wheels", -0.0002, [], (-10.0, 0.0, 0.0, 0.0), -100.0, 0.01, None),
+    ("curve", 0.0, [], 0.0, (-100, -100, 0, 0), 0.01, None),
+    ("curve", 0.0, [Zone(EDGE, mu=0.45, c_mu=-0.0002)], 0.0, -100.0, 0.01, 1.0),
+]
+
+
+def shaped_variant(rng, shape):
+    """A variant of ``CAR`` of one of the SHAPES with a random initial state and friction."""
+    rule, c_mu, zones, steer, te, dt_s, t_end_s = shape
+    mu = {
+        "plain": float(rng.uniform(0.3, 1.1)),
+        "wheels": (0.7, 0.7, 0.6, 0.6),
+        "curve": CURVE,
+    }[rule]
+    v = dict(
+        speed_mph=float(rng.uniform(15.0, 60.0)),
+        heading_deg=float(rng.uniform(-180.0, 180.0)),
+        yaw_rate_deg_s=float(rng.normal(0.0, 40.0)),
+        steer_deg=steer,
+        tractive_effort_pct=te,
+        mu=mu,
+        c_mu=c_mu,
+        dt_s=dt_s,
+        t_end_s=t_end_s,
+    )
+    if zones:
+        # a new list of equal Zone objects, as case.zones(i) makes; the start position is
+        # part of a zone group, so it is one of two points, on either side of EDGE
+        v["zones"] = [
+            Zone(z.boundary_ft, z.mu, z.c_mu, z.steer_deg, z.tractive_effort_pct) for z in zones
+        ]
+        v["x_ft"], v["y_ft"] = [(0.0, 0.0), (30.0, 2.0)][int(rng.integers(2))]
+    else:
+        v["x_ft"], v["y_ft"] = float(rng.uniform(-50, 50)), float(rng.uniform(-50, 50))
+    r = rng.random()
+    if r < 0.3:
+        v["velocity_direction_deg"] = v["heading_deg"] + float(rng.normal(0.0, 20.0))
+    elif r < 0.4:
+        v["velocity_direction_deg"] = np.float64(v["heading_deg"] - 10.0)
+    elif r < 0.5:
+        v["speed_mph"] = int(v["speed_mph"])  # plain ints take the fast path too
+        v["yaw_rate_deg_s"] = -0.0
+    elif r < 0.55 and rule == "plain":
+        v["mu"] = -0.0  # accepted; its clamped end knot must be +0.0, as in a single run
+    return v
+
+
+def mixed_variants(n, seed):
+    """Broadside slides (as benchmarks/bench_batch.py), shaped CAR variants and a few odd ones."""
+    rng = np.random.default_rng(seed)
+    case = broadside()
+    out = []
+    for _ in range(n):
+        r = rng.random()
+        if r < 0.35:
+            i = int(rng.integers(2))
+            out.append(
+                broadside_variant(
+                    case,
+                    i,
+                    speed_mph=case.post_speed_mph[i] * rng.uniform(0.85, 1.15),
+                    velocity_direction_deg=case.scene.post_direction_deg[i] + rng.normal(0, 3),
+                    yaw_rate_deg_s=case.post_yaw_rate_deg_s[i] + rng.normal(0, 5),
+                    mu=case.mu_asphalt * rng.uniform(0.9, 1.1),
+                )
+            )
+        elif r < 0.95:
+            out.append(shaped_variant(rng, SHAPES[int(rng.integers(len(SHAPES)))]))
+        else:
+            # the per-variant way: numpy ints, a bool, lists, a random zone of its own
+            v = random_variant(rng)
+            v["speed_mph"] = np.int64(int(v["speed_mph"])) if rng.random() < 0.5 else v["speed_mph"]
+            v["steer_deg"] = list(v["steer_deg"])
+            out.append(v)
+    return out
+
+
+def test_fast_path_arrays_and_end_states_equal_the_per_variant_path(monkeypatch):
+    variants = mixed_variants(600, seed=2026)
+    slow = batch.prepare_batch(CAR, variants, fast_path=False)
+    calls = counting_prepare(monkeypatch)
+    fast = batch.prepare_batch(CAR, variants)
+    # one prepare per group and per lone variant, far fewer than the variants
+    assert len(calls) < len(variants) // 4
+    assert_same_bits(fast, slow)
+    monkeypatch.undo()
+    r_fast, r_slow = batch.run(fast), batch.run(slow)
+    for name in (
+        "rest_position_ft",
+        "rest_heading_deg",
+        "distance_ft",
+        "rest_time_s",
+        "stopped",
+        "final_speed_mph",
+        "final_yaw_rate_deg_s",
+        "code",
+        "n_samples",
+    ):
+        a, b = getattr(r_fast, name), getattr(r_slow, name)
+        assert np.array_equal(a, b) and a.tobytes() == b.tobytes(), name
+    assert 0 < r_fast.stopped.sum() < len(variants)  # pre-crash and post-crash runs
+
+
+def test_fast_path_equals_single_runs_bit_for_bit():
+    # a group against trajectory.simulate itself (not only the per-variant batch path)
+    rng = np.random.default_rng(5)
+    variants = [shaped_variant(rng, SHAPES[4]) for _ in range(6)]
+    res = batch.simulate_batch(CAR, variants)
+    for j, v in enumerate(variants):
+        tr = simulate(CAR, **v)
+        assert tuple(res.rest_position_ft[j]) == tr.rest_position_ft
+        assert res.rest_heading_deg[j] == tr.rest_heading_deg
+        assert res.rest_time_s[j] == tr.rest_time_s
+
+
+def test_identical_variants_and_common_inputs_take_the_fast_path(monkeypatch):
+    calls = counting_prepare(monkeypatch)
+    common = dict(speed_mph=30.0, heading_deg=0.0, tractive_effort_pct=-100)
+    fast = batch.prepare_batch(CAR, 50, **common)
+    assert len(calls) == 1
+    monkeypatch.undo()
+    assert_same_bits(fast, batch.prepare_batch(CAR, 50, fast_path=False, **common))
+
+
+def slide(speed):
+    """A plain CAR slide: every one of these falls into one group."""
+    return dict(speed_mph=speed, heading_deg=10.0, tractive_effort_pct=-100.0, mu=0.75, dt_s=0.05)
+
+
+def error_text(variants, **kw):
+    with pytest.raises(validate.InputError) as e:
+        batch.prepare_batch(CAR, variants, **kw)
+    return str(e.value)
+
+
+@pytest.mark.parametrize(
+    "bad, word",
+    [
+        ({"speed_mph": float("nan")}, "speed_mph"),
+        ({"speed_mph": 250.0}, "speed_mph"),
+        ({"yaw_rate_deg_s": 2000.0}, "yaw_rate_deg_s"),
+        ({"yaw_rate_deg_s": float("-inf")}, "yaw_rate_deg_s"),
+        ({"heading_deg": float("nan")}, "heading_deg"),
+        ({"velocity_direction_deg": float("inf")}, "velocity_direction_deg"),
+        ({"x_ft": 20000.0}, "x_ft"),
+        ({"mu": 3.0}, "mu"),
+        ({"mu": -0.1}, "mu"),
+        ({"speed_mph": 5.0}, "dt_s"),  # 0.05 s leaves < 20 steps of a 5 mph slide
+        ({"mu": 1.9}, "dt_s"),  # nor of a 30 mph stop at mu 1.9
+    ],
+)
+def test_bad_value_in_a_fast_group_raises_the_per_variant_message(bad, word):
+    variants = [slide(30.0 + 0.1 * j) for j in range(40)]
+    variants[23] = {**variants[23], **bad}
+    variants[31] = {**variants[31], "speed_mph": -1.0}  # a later bad variant is not reported
+    text = error_text(variants)
+    assert text == error_text(variants, fast_path=False)
+    assert text.startswith(f"variant 23: {word}")
+
+
+def test_first_bad_variant_is_reported_across_groups_and_kinds_of_error():
+    rng = np.random.default_rng(3)
+    variants = [shaped_variant(rng, SHAPES[j % 3]) for j in range(30)]
+    variants[17] = {**variants[17], "spede_mph": 3.0}  # unknown name
+    variants[12] = {**variants[12], "yaw_rate_deg_s": 1500.0}  # in another group, earlier
+    text = error_text(variants)
+    assert text == error_text(variants, fast_path=False)
+    assert text.startswith("variant 12: yaw_rate_deg_s")
+    variants[12] = {**variants[12], "yaw_rate_deg_s": 0.0}
+    text = error_text(variants)
+    assert text == error_text(variants, fast_path=False) and text.startswith("variant 17: ")

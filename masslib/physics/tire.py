@@ -152,18 +152,30 @@ class FrictionCurve:
         return mph_to_in_s(np.asarray(self.speed_mph)), np.asarray(self.mu)
 
 
-def linear_law_knots_mph(mu: float, c_mu_s_per_in: float) -> tuple[tuple, tuple]:
+def linear_law_knots_mph(mu: float | np.ndarray, c_mu_s_per_in: float) -> tuple[tuple, tuple]:
     """Knots (speeds in mph, μ values) of the linear law μ(1 + C_μ|V|) of eq 3-12.
 
     One knot for C_μ = 0; otherwise two, the second where the law reaches
-    zero (or at 200 mph), its value clamped at zero against rounding.  The
+    zero (or at the top of ``limits.SPEED_MPH``), its value clamped at zero against rounding.  The
     inputs are not checked here (see :meth:`FrictionCurve.linear`).
+
+    ``mu`` may also be an array of coefficients that share one C_μ (the batch
+    builds many variants' tables at once this way): the speeds stay floats
+    and each μ knot is then an array, element for element the value a float
+    ``mu`` would give.
     """
     if c_mu_s_per_in == 0.0:
         return (0.0,), (mu,)
-    v_zero_mph = min(in_s_to_mph(-1.0 / c_mu_s_per_in), 200.0)
-    end = max(0.0, mu * (1.0 + c_mu_s_per_in * mph_to_in_s(v_zero_mph)))
+    v_zero_mph = min(in_s_to_mph(-1.0 / c_mu_s_per_in), limits.SPEED_MPH.hi)
+    end = _clamp_at_zero(mu * (1.0 + c_mu_s_per_in * mph_to_in_s(v_zero_mph)))
     return (0.0, v_zero_mph), (mu, end)
+
+
+def _clamp_at_zero(x):
+    """``max(0.0, x)``: ``x`` where it is above zero, else +0.0 (elementwise for an array)."""
+    if isinstance(x, np.ndarray):
+        return np.where(x > 0.0, x, 0.0)
+    return max(0.0, x)
 
 
 class TireForces(NamedTuple):

@@ -294,10 +294,50 @@ def _zone_arrays(vehicle, base, zones, x0_in, y0_in):
     return st * RAD_PER_DEG, tr, kv, kmu, nk, zl, zs
 
 
+def _larger(a, b):
+    """``max(a, b)``, elementwise when ``a`` is an array (neither holds a NaN here)."""
+    return np.maximum(a, b) if isinstance(a, np.ndarray) else max(a, b)
+
+
+def _smaller(a, b):
+    """``min(a, b)``, elementwise when ``b`` is an array (neither holds a NaN here)."""
+    return np.minimum(a, b) if isinstance(b, np.ndarray) else min(a, b)
+
+
+def _motion_s(speed_in_s, mu_max):
+    """How long a run to rest must be resolved for: a full-friction stop, at least 0.2 s.
+
+    Parameters
+    ----------
+    speed_in_s : float or ndarray
+        Initial c.g. speed, in/s.
+    mu_max : float or ndarray
+        Largest friction coefficient in the run's tables; 0.05 at least is used.
+
+    Returns
+    -------
+    float or ndarray
+        Seconds; an array (one value per element) when ``speed_in_s`` is one.
+    """
+    return _larger(speed_in_s / (_larger(mu_max, 0.05) * G_IN_S2), 0.2)
+
+
+def _dt_bounds(motion_s, t_end: float) -> tuple:
+    """Accepted step range ``(dt_min, dt_max)``, s, for a motion and a final time.
+
+    The step must cut the motion into ``MIN_STEPS_IN_MOTION`` steps at least,
+    be no longer than ``MAX_DT_S``, no shorter than ``MIN_DT_S`` and leave at
+    most ``MAX_STEPS`` steps up to ``t_end``.  ``motion_s`` may be an array
+    (``dt_max`` is then one too).
+    """
+    dt_max = _smaller(MAX_DT_S, motion_s / MIN_STEPS_IN_MOTION)
+    dt_min = max(MIN_DT_S, t_end / MAX_STEPS)
+    return dt_min, dt_max
+
+
 def _step(dt_s, motion_s: float, t_end: float) -> float:
     """Check the step against the motion: at least MIN_DT_S, 20 steps, MAX_STEPS at most."""
-    dt_max = min(MAX_DT_S, motion_s / MIN_STEPS_IN_MOTION)
-    dt_min = max(MIN_DT_S, t_end / MAX_STEPS)
+    dt_min, dt_max = _dt_bounds(motion_s, t_end)
     if dt_min > dt_max:
         raise validate.InputError(
             f"t_end_s = {t_end:g} s is too short to cut into {MIN_STEPS_IN_MOTION} steps of at "
@@ -364,8 +404,7 @@ def prepare(
     vin = mph_to_in_s(v0)
     if to_rest:
         t_end = MAX_SLIDE_TIME_S
-        mu_max = max(max(kmu.ravel().tolist()), 0.05)
-        motion_s = max(vin / (mu_max * G_IN_S2), 0.2)
+        motion_s = _motion_s(vin, max(kmu.ravel().tolist()))
     else:
         t_end = _within("t_end_s", t_end_s, limits.T_END_S)
         motion_s = t_end

@@ -23,14 +23,36 @@ How it is built
 * ``kernel=`` ("engine" or "fast") is accepted for one more release and
   ignored: the two kernels it chose between are now one.
 
+The fast path of :func:`prepare_batch`
+--------------------------------------
+Studies send thousands of variants that differ only in their initial state
+and friction.  :func:`prepare_batch` groups such variants: same vehicle
+object, and the same steering, tractive effort, ``c_mu``, zones, step and
+final time (compared through their pickled bytes, so two groups never mix
+values that differ in a bit or in type; with zones the start position is
+part of the group too, as it decides the side of each boundary).  For each
+group :func:`masslib.physics.trajectory.prepare` runs once, on the group's
+first variant, and the per-variant numbers (speed, heading, velocity
+direction, yaw rate, position and a plain-number ``mu``) are checked and
+converted with numpy, with the very range checks, step bound
+(:func:`masslib.physics.trajectory._dt_bounds`) and friction-law knots
+(:func:`masslib.physics.tire.linear_law_knots_mph`) of a single run.  The
+arrays equal those of one ``prepare`` per variant bit for bit
+(tests/test_batch.py).  Anything else (other types, a lone variant, a
+variant with a bad value) goes the per-variant way; a bad value is reported
+by that path, so the message is the same whichever path found it.
+
 All compiled code is in :mod:`masslib.physics._kernels`, so numba's cache is
 invalidated as a whole by any edit of a kernel (see that module).
 """
 
 from __future__ import annotations
 
+import inspect
+import math
+import pickle
 from collections.abc import Iterable, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
@@ -39,8 +61,9 @@ from numpy.typing import ArrayLike
 from masslib import limits, validate
 from masslib.physics import _kernels as _engine
 from masslib.physics import trajectory
+from masslib.physics.tire import linear_law_knots_mph
 from masslib.physics.vehicle import Vehicle
-from masslib.units import IN_PER_FT, in_s_to_mph, mph_to_in_s
+from masslib.units import IN_PER_FT, RAD_PER_DEG, ft_to_in, in_s_to_mph, mph_to_in_s
 
 #: Names of the inputs a variant may change (those of :func:`masslib.physics.trajectory.simulate`).
 VARIANT_KEYS = (
@@ -220,7 +243,11 @@ def stack(arg_sets: Iterable[dict]) -> BatchInputs:
 
 
 def prepare_batch(
-    vehicle: Vehicle | None, variants: int | Sequence[dict], **common: Any
+    vehicle: Vehicle | None,
+    variants: int | Sequence[dict],
+    *,
+    fast_path: bool = True,
+    **common: Any,
 ) -> BatchInputs:
     """Check and stack N variants.
 
@@ -233,30 +260,292 @@ def prepare_batch(
         Either N identical variants, or one dict per variant of keyword
         arguments of :func:`masslib.physics.trajectory.simulate` (keys in
         :data:`VARIANT_KEYS`) that override ``common``.
+    fast_path : bool
+        Prepare groups of variants that differ only in their initial state
+        and friction coefficient together (see the module notes).  ``False``
+        calls :func:`masslib.physics.trajectory.prepare` once per variant;
+        the result is the same to the bit either way.
     **common
         Inputs shared by every variant, as for :func:`masslib.physics.trajectory.simulate`.
+
+    Raises
+    ------
+    masslib.validate.InputError
+        For the first variant, in order, with an unknown or a bad input; the
+        message starts with ``variant {j}: ``.
     """
     if isinstance(variants, (int, np.integer)):
         n = int(variants)
         if n < 1:
             raise validate.InputError(f"variants = {n}: need at least 1 variant")
         variants = [{}] * n
+    variants = list(variants)
+    if not fast_path or not variants:
+        return stack(_prepare_each(vehicle, variants, common))
+    try:
+        return _prepare_grouped(vehicle, variants, common)
+    except _Fallback as fb:
+        # variant fb.index (or one before it) is bad or unusual: the per-variant path
+        # raises its own error, or, if every variant up to it is fine after all,
+        # prepares the whole batch
+        j = fb.index + 1
+        head = _prepare_each(vehicle, variants[:j], common)
+        return stack(head + _prepare_each(vehicle, variants[j:], common, start=j))
+
+
+def _merged(j: int, vehicle: Vehicle | None, var: dict, common: dict) -> tuple:
+    """Variant ``j``'s vehicle and keyword inputs (``var`` over ``common``), names checked."""
+    kw = dict(common)
+    kw.update(var)
+    bad = kw.keys() - _VARIANT_KEY_SET
+    if bad:
+        raise validate.InputError(
+            f"variant {j}: unknown input(s) {sorted(bad)}; accepted "
+            f"names are {', '.join(VARIANT_KEYS)}"
+        )
+    return kw.pop("vehicle", vehicle), kw
+
+
+def _prepare_each(
+    vehicle: Vehicle | None, variants: Sequence[dict], common: dict, start: int = 0
+) -> list:
+    """One :func:`masslib.physics.trajectory.prepare` per variant (numbered from ``start``)."""
     sets = []
-    for j, var in enumerate(variants):
-        kw = dict(common)
-        kw.update(var)
-        bad = kw.keys() - _VARIANT_KEY_SET
-        if bad:
-            raise validate.InputError(
-                f"variant {j}: unknown input(s) {sorted(bad)}; accepted "
-                f"names are {', '.join(VARIANT_KEYS)}"
-            )
-        veh = kw.pop("vehicle", vehicle)
+    for j, var in enumerate(variants, start=start):
+        veh, kw = _merged(j, vehicle, var, common)
         try:
             sets.append(trajectory.prepare(veh, **kw))
         except validate.InputError as e:
             raise validate.InputError(f"variant {j}: {e}") from None
-    return stack(sets)
+    return sets
+
+
+class _Fallback(Exception):
+    """Raised inside the fast path: variant ``index`` needs the per-variant path."""
+
+    def __init__(self, index: int) -> None:
+        super().__init__(index)
+        self.index = index
+
+
+#: Defaults of :func:`masslib.physics.trajectory.prepare`'s keyword inputs.
+_DEFAULTS = {
+    name: p.default
+    for name, p in inspect.signature(trajectory.prepare).parameters.items()
+    if p.default is not inspect.Parameter.empty
+}
+
+#: Types of a number the fast path takes per variant (bool, numpy ints, … go one by one).
+_PLAIN = frozenset((float, int, np.float64))
+
+
+@dataclass
+class _Group:
+    """Variants prepared together: the first one's inputs and everyone's numbers."""
+
+    vehicle: Vehicle
+    kw: dict
+    own_mu: bool
+    rows: list = field(default_factory=list)
+    nums: list = field(default_factory=list)
+
+
+def _group_key(veh: Any, kw: dict) -> tuple | None:
+    """``(group key, per-variant numbers)`` of one variant, or None for the per-variant path.
+
+    The numbers are speed, heading, velocity direction (the heading when not
+    given), yaw rate, x, y and ``mu`` (0.0 when ``mu`` is not a plain number
+    and so belongs to the key).
+    """
+    if not isinstance(veh, Vehicle) or "speed_mph" not in kw or "heading_deg" not in kw:
+        return None
+    get = kw.get
+    hd = kw["heading_deg"]
+    vd = get("velocity_direction_deg")
+    nums = (
+        kw["speed_mph"],
+        hd,
+        hd if vd is None else vd,
+        get("yaw_rate_deg_s", 0.0),
+        get("x_ft", 0.0),
+        get("y_ft", 0.0),
+    )
+    for x in nums:
+        if type(x) not in _PLAIN:
+            return None
+    mu = get("mu", _DEFAULTS["mu"])
+    own_mu = type(mu) in _PLAIN
+    zones = get("zones")
+    if zones is not None and type(zones) not in (list, tuple):
+        return None
+    shape = (
+        get("steer_deg", _DEFAULTS["steer_deg"]),
+        get("tractive_effort_pct", _DEFAULTS["tractive_effort_pct"]),
+        get("c_mu", _DEFAULTS["c_mu"]),
+        zones,
+        get("dt_s", _DEFAULTS["dt_s"]),
+        get("t_end_s"),
+        None if own_mu else mu,
+        nums[4:] if zones else None,
+    )
+    try:
+        blob = pickle.dumps(shape, protocol=pickle.HIGHEST_PROTOCOL)
+    except Exception:
+        return None
+    return (id(veh), own_mu, blob), (*nums, mu if own_mu else 0.0)
+
+
+def _prepare_one(j: int, veh: Any, kw: dict) -> dict:
+    """:func:`masslib.physics.trajectory.prepare` of variant ``j``; any error is a _Fallback."""
+    try:
+        return trajectory.prepare(veh, **kw)
+    except Exception:
+        raise _Fallback(j) from None
+
+
+def _prepare_grouped(vehicle: Vehicle | None, variants: list, common: dict) -> BatchInputs:
+    """The fast path of :func:`prepare_batch`; raises :class:`_Fallback` for a bad variant."""
+    groups: dict = {}
+    lone_rows: list = []
+    lone: list = []
+    for j, var in enumerate(variants):
+        try:
+            veh, kw = _merged(j, vehicle, var, common)
+        except Exception:  # an unknown name, or not a dict: the per-variant path says which
+            raise _Fallback(j) from None
+        found = _group_key(veh, kw)
+        if found is None:
+            lone.append(_prepare_one(j, veh, kw))
+            lone_rows.append(j)
+            continue
+        key, nums = found
+        g = groups.get(key)
+        if g is None:
+            g = groups[key] = _Group(veh, kw, key[1])
+        g.rows.append(j)
+        g.nums.append(nums)
+    blocks = []
+    for g in groups.values():
+        if len(g.rows) == 1:
+            lone.append(_prepare_one(g.rows[0], g.vehicle, g.kw))
+            lone_rows.append(g.rows[0])
+        else:
+            blocks.append((np.array(g.rows), _group_arrays(g)))
+    if lone:
+        blocks.append((np.array(lone_rows), stack(lone).arrays))
+    return _assemble(len(variants), blocks)
+
+
+def _inside(x: np.ndarray, lim: limits.Range) -> np.ndarray:
+    """Elementwise: ``x`` finite and in ``lim`` (the test of :func:`masslib.validate.within`)."""
+    ok = np.isfinite(x) & (x >= lim.lo) & (x <= lim.hi)
+    if lim.lo_open:
+        ok &= x > lim.lo
+    if lim.hi_open:
+        ok &= x < lim.hi
+    return ok
+
+
+def _base_mu_laws(kw: dict) -> list:
+    """For each zone (the start first): the per-wheel C_μ of its laws on the base ``mu``, or None.
+
+    Follows the zone rules of :func:`masslib.physics.trajectory.prepare`: a
+    zone without ``mu`` and ``c_mu`` keeps the previous zone's tables, one
+    with only ``c_mu`` applies it to the base ``mu``, one with ``mu`` has
+    tables of its own (None here).  Called after ``prepare`` accepted ``kw``.
+    """
+    c_mu = kw.get("c_mu", _DEFAULTS["c_mu"])
+    lim = limits.C_MU_S_PER_IN
+    laws: list = [trajectory._per_wheel("c_mu", 0.0 if c_mu is None else c_mu, lim)]
+    for z in kw.get("zones") or ():
+        if z.mu is None and z.c_mu is None:
+            laws.append(laws[-1])
+        elif z.mu is None:
+            laws.append(trajectory._per_wheel("c_mu", z.c_mu, lim))
+        else:
+            laws.append(None)
+    return laws
+
+
+def _kmu_rows(T: dict, kw: dict, mu: np.ndarray) -> np.ndarray:
+    """The μ knot tables (m, Z, 4, K) of ``T``'s variant with each base ``mu`` of ``mu``."""
+    kmu = np.repeat(T["kmu"][np.newaxis], mu.shape[0], axis=0)
+    for z, laws in enumerate(_base_mu_laws(kw)):
+        if laws is None:
+            continue
+        for w, c in enumerate(laws):
+            for i, knot in enumerate(linear_law_knots_mph(mu, c)[1]):
+                kmu[:, z, w, i] = knot
+    return kmu
+
+
+def _group_arrays(g: _Group) -> dict:
+    """Stacked arrays (leading axis: the group's variants) of a group; checks every variant."""
+    T = _prepare_one(g.rows[0], g.vehicle, g.kw)
+    m = len(g.rows)
+    try:
+        V = np.array(g.nums, dtype=float)
+    except (TypeError, ValueError, OverflowError):
+        raise _Fallback(g.rows[0]) from None
+    sp, hd, vd, yr, x, y, mu = V.T
+    with np.errstate(all="ignore"):
+        ok = _inside(sp, limits.SPEED_MPH) & np.isfinite(hd) & np.isfinite(vd)
+        ok &= _inside(yr, limits.YAW_RATE_DEG_S)
+        ok &= _inside(x, limits.SCENE_POSITION_FT) & _inside(y, limits.SCENE_POSITION_FT)
+        if g.own_mu:
+            ok &= _inside(mu, limits.MU)
+            kmu = _kmu_rows(T, g.kw, mu)
+        else:
+            kmu = np.repeat(T["kmu"][np.newaxis], m, axis=0)
+        vin = mph_to_in_s(sp)
+        if T["to_rest"]:
+            motion = trajectory._motion_s(vin, kmu.reshape(m, -1).max(axis=1))
+            dt_min, dt_max = trajectory._dt_bounds(motion, T["t_end"])
+            ok &= (dt_min <= dt_max) & (T["dt"] >= dt_min) & (T["dt"] <= dt_max)
+    if not ok.all():
+        raise _Fallback(g.rows[int(np.argmin(ok))])
+    vrad = vd * RAD_PER_DEG
+    cos = np.array([math.cos(a) for a in vrad.tolist()])
+    sin = np.array([math.sin(a) for a in vrad.tolist()])
+    s0 = np.column_stack(
+        (ft_to_in(x), ft_to_in(y), hd * RAD_PER_DEG, vin * cos, vin * sin, yr * RAD_PER_DEG)
+    )
+    # the first variant is the template itself: a cheap guard against the rules drifting apart
+    if s0[0].tobytes() != T["s0"].tobytes() or kmu[0].tobytes() != T["kmu"].tobytes():
+        raise _Fallback(g.rows[0])
+    out = {k: np.broadcast_to(T[k], (m, *np.shape(T[k]))) for k in _STACK_KEYS if k in T}
+    out.update(s0=s0, kmu=kmu, nz=np.full(m, T["steer"].shape[0], dtype=np.int64))
+    return out
+
+
+#: Zone-table keys of the stacked arrays: padded along the zone axis (and the knot axis).
+_ZONE_KEYS = frozenset(("steer", "te", "nk", "zlines", "zside"))
+_KNOT_KEYS = frozenset(("kv", "kmu"))
+
+
+def _assemble(n: int, blocks: list) -> BatchInputs:
+    """Stack ``(rows, arrays)`` blocks into the N-variant arrays :func:`stack` would build."""
+    zmax = max(b["steer"].shape[1] for _, b in blocks)
+    kmax = max(b["kv"].shape[3] for _, b in blocks)
+    out = {}
+    for key in _STACK_KEYS:
+        shape = blocks[0][1][key].shape[1:]
+        if key in _ZONE_KEYS:
+            shape = (zmax, *shape[1:])
+        elif key in _KNOT_KEYS:
+            shape = (zmax, shape[1], kmax)
+        fill = np.ones if key == "nk" else np.zeros
+        a = fill((n, *shape), dtype=_DTYPES[key])
+        for rows, b in blocks:
+            v = b[key]
+            if key in _ZONE_KEYS:
+                a[rows, : v.shape[1]] = v
+            elif key in _KNOT_KEYS:
+                a[rows, : v.shape[1], :, : v.shape[3]] = v
+            else:
+                a[rows] = v
+        out[key] = a
+    return BatchInputs(out)
 
 
 #: dtype of each stacked array handed to the compiled kernel (one specialisation only).
