@@ -21,7 +21,8 @@ Figures:
   checks and stacking included, and the integration alone;
 * 10,000-sample Monte Carlo of the broadside (``uncertainty.run_study``);
 * lesson 11's study cells: the notebook of each tree executed cell by cell,
-  the chain cell and the big study cell timed;
+  the chain cell and the big study cell timed, with an empty numba cache
+  (the kernels compile inside the lesson) and with a warm one;
 * first call after a fresh install: import plus the first ``simulate``
   with an empty numba cache (what lesson 0's first cell pays), and the
   same with the cache warm.
@@ -141,6 +142,7 @@ LABELS = {
     "single": "single post-crash run",
     "batch": "batch throughput, 10,000 runs",
     "montecarlo": "10,000-sample Monte Carlo",
+    "lesson11_cold": "lesson 11 study cell, empty numba cache",
     "lesson11": "lesson 11 study cell (2,000 samples)",
     "first_call_cold": "first call, empty numba cache",
     "first_call_warm": "first call, numba cache warm",
@@ -199,6 +201,12 @@ def main(argv=None) -> int:
                     results.setdefault("first_call_warm", {})[label] = run(tree, name, cold, 1)
                     # the other figures reuse a warm cache of their own tree
                     run(tree, name, caches[label], 1)
+                elif name == "lesson11":
+                    # as a trainee meets it: first with an empty cache (the
+                    # kernels compile inside the lesson), then warm
+                    cold = tempfile.mkdtemp(dir=tmp)
+                    results.setdefault("lesson11_cold", {})[label] = run(tree, name, cold, 1)
+                    results.setdefault("lesson11", {})[label] = run(tree, name, caches[label], 1)
                 else:
                     results.setdefault(name, {})[label] = run(
                         tree, name, caches[label], args.repeat
