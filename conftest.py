@@ -35,6 +35,10 @@ SLOW_TESTS = {
     "tests/test_skid_cli.py::test_module_entry_point": "subprocess",
     # pytest collecting the whole suite in a subprocess (~8 s)
     "tests/test_dev_loop.py::test_full_collection_marks_notebooks_slow": "subprocess collection",
+    # 24 full least-squares fits, one per Monte Carlo sample, against the chain (~2-6 s)
+    "tests/test_uncertainty_vs_fits.py::test_chain_agrees_with_full_fits_of_single_samples": (
+        "24 full fits"
+    ),
 }
 
 #: Fixtures that make every test using them slow.  ``graded`` (tests/test_grading.py)

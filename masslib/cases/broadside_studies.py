@@ -17,14 +17,16 @@ The scene (rest positions, impact point, grass edge) is *reconstructed*
 (see :mod:`masslib.cases.broadside`): a fit or study against it is a
 consistency check of the model, not a test against measurements.
 
-How close the Monte Carlo chain comes to full fits: for 16 random samples
-of the default study (seed 2026), each also fitted on its own by
-:func:`masslib.studies.fit.fit_separation`, the chain's Ford impact speeds
-differ from the full fits' by 0.28 mph RMS (0.8 mph at most, the chain
-mostly higher in the low tail), the Chevrolet's by 0.06 mph RMS (0.15 mph
-at most).  The Ford's small speed hangs on its separation state, which
-the rest data and the impact-point condition pull in different
-directions in the tails; read the lower end of its range accordingly.
+How close the Monte Carlo chain comes to full fits (a consistency check
+against the project's own fit, ``tests/test_uncertainty_vs_fits.py``): for
+200 random samples of lesson 11's study (2,000 samples, seed 11), each also
+fitted on its own by :func:`masslib.studies.fit.fit_separation`, the chain's
+Ford impact speeds differ from the full fits' by 0.31 mph RMS and by up to
+1.1 mph, the chain higher in the low tail (below 3.5 mph by 0.5–0.8 mph on
+average); the Chevrolet's by 0.07 mph RMS, at most 0.28 mph.  The Ford's
+small speed hangs on its separation state, which the rest data and the
+impact-point condition pull in different directions in the tails; read the
+lower end of its range accordingly.
 """
 
 from __future__ import annotations

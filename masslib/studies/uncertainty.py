@@ -81,7 +81,7 @@ import itertools
 import math
 import warnings
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Any, Union
 
 import numpy as np
@@ -1038,6 +1038,93 @@ def forward(
     )
 
 
+# ------------------------------------------------------ one sample on its own
+def sample_fit_inputs(case: StudyCase | Chain, values: Mapping[str, float]) -> dict:
+    """One sample's own runs and measurements: the arguments of a full fit of it.
+
+    The sample's inputs are applied the way the forward chain applies them
+    to its batch runs (:func:`forward`): the vehicle's mass and yaw inertia
+    scaled with the sample's weight, every wheel's cornering stiffness
+    scaled with the sample's, μ of each named surface and the one C_μ on the
+    run and on each of its zones, the heading at separation moved by the
+    sample's change of the direction of travel at impact (which CRASH takes
+    as it is), and the sample's rest positions and headings as the
+    measurements (with the case's uncertainties).  A full fit of one sample,
+    ``fit_separation(start=..., **sample_fit_inputs(case, values))``, is
+    what the chain's fast re-aim approximates (compare a few to see how
+    well, as the module docstring says).
+
+    Parameters
+    ----------
+    case : StudyCase or Chain
+        The study case (or a chain built from it).
+    values : mapping of str to float
+        A value for every input of the case's table, e.g. sample k of a
+        study: ``{name: x[k] for name, x in result.samples.items()}``.
+
+    Returns
+    -------
+    dict
+        ``runs`` (two dicts of keyword arguments of
+        :func:`masslib.physics.trajectory.simulate` without the separation
+        state), ``measured`` (two :class:`~masslib.studies.fit.RestMeasurement`),
+        ``crash_heading_deg``, ``impact_point_ft`` and ``sigma_moment_arm_in``:
+        keyword arguments of :func:`~masslib.studies.fit.fit_separation`.
+    """
+    sc = case.case if isinstance(case, Chain) else case
+    if not isinstance(sc, StudyCase):
+        raise validate.InputError(
+            f"sample_fit_inputs needs a StudyCase or a Chain, got {type(case).__name__}"
+        )
+    table = sc.input_table()
+    missing = [k for k in table if k not in values]
+    if missing:
+        raise validate.InputError(f"values: missing {missing}")
+    v = {k: float(values[k]) for k in table}
+    for k, x in v.items():
+        check_values(table, k, np.array([x]))
+    nominal = sc.nominal_inputs()
+    runs = []
+    for j in (0, 1):
+        run = dict(sc.runs[j])
+        veh = run["vehicle"]
+        ratio = weight_to_mass(v[f"weight_{j + 1}_lbf"]) / veh.mass
+        cs = v[f"cornering_stiffness_{j + 1}"] / veh.cornering_stiffness_lbf_per_deg[0]
+        run["vehicle"] = replace(
+            veh,
+            mass=veh.mass * ratio,
+            yaw_inertia=veh.yaw_inertia * ratio,
+            cornering_stiffness_lbf_per_deg=tuple(
+                c * cs for c in veh.cornering_stiffness_lbf_per_deg
+            ),
+        )
+        names = sc.surfaces[j]
+        run["mu"] = v[f"mu_{names[0]}"]
+        run["c_mu"] = v["c_mu"]
+        run["zones"] = [
+            replace(z, mu=v[f"mu_{name}"], c_mu=v["c_mu"])
+            for z, name in zip(run.get("zones") or [], names[1:])
+        ]
+        dh = v[f"heading_{j + 1}_deg"] - nominal[f"heading_{j + 1}_deg"]
+        run["heading_deg"] = float(run["heading_deg"]) + dh
+        runs.append(run)
+    measured = [
+        replace(
+            m,
+            rest_ft=(v[f"rest_x_{j + 1}_ft"], v[f"rest_y_{j + 1}_ft"]),
+            rest_heading_deg=v[f"rest_heading_{j + 1}_deg"],
+        )
+        for j, m in enumerate(sc.measured)
+    ]
+    return dict(
+        runs=runs,
+        measured=measured,
+        crash_heading_deg=(v["heading_1_deg"], v["heading_2_deg"]),
+        impact_point_ft=tuple(sc.impact_point_ft),
+        sigma_moment_arm_in=sc.sigma_moment_arm_in,
+    )
+
+
 # ---------------------------------------------------------------- the study
 @dataclass
 class StudyResult:
@@ -1303,6 +1390,7 @@ __all__ = [
     "Chain",
     "build_chain",
     "forward",
+    "sample_fit_inputs",
     "run_study",
     "StudyResult",
     "tornado_data",
