@@ -40,6 +40,11 @@ def finite(name: str, value: Any, unit: str = "") -> float:
         raise InputError(
             f"{name} must be a number{(' in ' + unit) if unit else ''}, got {value!r}"
         ) from None
+    except OverflowError:  # an int beyond the largest float (about 1.8e308)
+        raise InputError(
+            f"{name} is too large to be a float; give a finite number"
+            f"{(' in ' + unit) if unit else ''}"
+        ) from None
     if not math.isfinite(x):
         raise InputError(
             f"{name} = {value!r}{_unit(unit)} is not finite; give a finite number"
@@ -62,17 +67,27 @@ def in_range(
 
     ``lo_open``/``hi_open`` make that end of the interval exclusive.
     """
-    x = finite(name, value, unit)
+    try:
+        x = finite(name, value, unit)
+    except InputError as e:  # not a number, or not finite: the message names the range too
+        raise InputError(
+            f"{e}; accepted range {_interval(unit, lo, hi, lo_open, hi_open)}"
+        ) from None
     bad_lo = x <= lo if lo_open else x < lo
     bad_hi = x >= hi if hi_open else x > hi
     if bad_lo or bad_hi:
-        left = "(" if lo_open else "["
-        right = ")" if hi_open else "]"
         raise InputError(
             f"{name} = {_fmt(x)}{_unit(unit)} is outside the accepted range "
-            f"{left}{_fmt(float(lo))}, {_fmt(float(hi))}{right}{_unit(unit)}"
+            f"{_interval(unit, lo, hi, lo_open, hi_open)}"
         )
     return x
+
+
+def _interval(unit: str, lo: float, hi: float, lo_open: bool, hi_open: bool) -> str:
+    """The accepted interval as messages print it (as :meth:`masslib.limits.Range.text`)."""
+    left = "(" if lo_open else "["
+    right = ")" if hi_open else "]"
+    return f"{left}{_fmt(float(lo))}, {_fmt(float(hi))}{right}{_unit(unit)}"
 
 
 def positive(name: str, value: Any, unit: str, hi: float = math.inf) -> float:

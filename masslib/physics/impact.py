@@ -377,9 +377,11 @@ def solve_impact_many(
     m, inertia, vt, dt, wt, th, wo = arrays
     vin = mph_to_in_s(vt)
     at = dt * RAD_PER_DEG
-    ut, vtt = vin * np.cos(at), vin * np.sin(at)
     t = th * RAD_PER_DEG
-    s21 = np.sin(t[:, 1] - t[:, 0])
+    # a sample already marked invalid may hold inf or NaN: no warning for it
+    with np.errstate(invalid="ignore"):
+        ut, vtt = vin * np.cos(at), vin * np.sin(at)
+        s21 = np.sin(t[:, 1] - t[:, 0])
     collinear = np.abs(s21) < COLLINEAR_SIN
     if invalid == "raise" and collinear.any():
         k = int(np.flatnonzero(collinear)[0])
