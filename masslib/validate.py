@@ -134,3 +134,38 @@ def per_wheel_within(name: str, value: Any, limit: Range) -> tuple[float, ...]:
     return per_wheel(
         name, value, limit.unit, limit.lo, limit.hi, lo_open=limit.lo_open, hi_open=limit.hi_open
     )
+
+
+def inside(values: Any, limit: Any) -> Any:
+    """Elementwise: is each value finite and inside ``limit`` (a :class:`masslib.limits.Range`)?
+
+    The array form of the test :func:`within` makes, for code that checks
+    many values at once (batch runs, Monte Carlo samples, vectorised CRASH).
+    Returns a boolean numpy array of the shape of ``values``.
+    """
+    import numpy as np
+
+    x = np.asarray(values, dtype=float)
+    with np.errstate(invalid="ignore"):
+        lo_ok = x > limit.lo if limit.lo_open else x >= limit.lo
+        hi_ok = x < limit.hi if limit.hi_open else x <= limit.hi
+    return np.isfinite(x) & lo_ok & hi_ok
+
+
+def within_all(name: str, values: Any, limit: Any, *, what: str = "variant") -> Any:
+    """:func:`within` for an array: return it as floats, or raise naming the first bad element.
+
+    The message is the scalar one for that element, prefixed with its index
+    (``"variant 3: speed_mph = 250 mph is outside the accepted range [0, 200] mph"``).
+    """
+    import numpy as np
+
+    x = np.asarray(values, dtype=float)
+    ok = inside(x, limit)
+    if not ok.all():
+        k = int(np.flatnonzero(~ok.ravel())[0])
+        try:
+            within(name, x.ravel()[k], limit)
+        except InputError as e:
+            raise InputError(f"{what} {k}: {e}") from None
+    return x

@@ -35,3 +35,35 @@ def test_messages_name_parameter_unit_and_range():
     assert validate.per_wheel("mu", 0.5, "", 0, 2) == (0.5,) * 4
     with pytest.raises(ValueError, match="4 values"):
         validate.per_wheel("mu", (0.5, 0.4), "", 0, 2)
+
+
+def test_array_range_test_agrees_with_the_scalar_check():
+    # validate.inside is the array form of within's test (batch, Monte Carlo, CRASH use it)
+    import numpy as np
+
+    from masslib import limits, validate
+
+    for limit in (limits.SPEED_MPH, limits.MASS_LBF_S2_IN, limits.T_END_S):
+        xs = np.array([-1.0, 0.0, 1e-9, 50.0, 200.0, 200.5, 500.0, 600.0, np.nan, np.inf])
+        mask = validate.inside(xs, limit)
+        for x, ok in zip(xs, mask):
+            try:
+                validate.within("x", x, limit)
+                scalar_ok = True
+            except validate.InputError:
+                scalar_ok = False
+            assert bool(ok) == scalar_ok, (limit, x)
+
+
+def test_within_all_names_the_first_bad_element_and_the_range():
+    import numpy as np
+    import pytest
+
+    from masslib import limits, validate
+
+    ok = validate.within_all("speed_mph", [10, 20.5], limits.SPEED_MPH)
+    assert isinstance(ok, np.ndarray) and ok.tolist() == [10.0, 20.5]
+    with pytest.raises(
+        validate.InputError, match=r"variant 2: speed_mph = 250 mph .*\[0, 200\] mph"
+    ):
+        validate.within_all("speed_mph", [10, 20, 250, np.nan], limits.SPEED_MPH)

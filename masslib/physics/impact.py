@@ -302,9 +302,7 @@ def _pairs(name, value, n, limit):
             f"{name} must be a pair (vehicle 1, vehicle 2) or an (N, 2) array in {limit.unit}, "
             f"got shape {np.shape(value)}"
         ) from None
-    lo_bad = a <= limit.lo if limit.lo_open else a < limit.lo
-    hi_bad = a >= limit.hi if limit.hi_open else a > limit.hi
-    return a, ~(~np.isfinite(a) | lo_bad | hi_bad).any(axis=1)
+    return a, validate.inside(a, limit).all(axis=1)
 
 
 def _first_bad(name, a, good, limit):

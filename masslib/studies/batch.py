@@ -83,6 +83,9 @@ VARIANT_KEYS = (
     "t_end_s",
 )
 
+#: Any finite angle, deg (directions are not range-limited, only finite).
+_ANY_DEG = limits.Range(-math.inf, math.inf, "deg")
+
 _VARIANT_KEY_SET = frozenset(VARIANT_KEYS)
 
 #: The stacked arrays of a batch: the initial state, the kernel's per-run
@@ -122,31 +125,15 @@ class BatchInputs:
             vin = v_old
         else:
             sp = np.broadcast_to(np.asarray(speed_mph, dtype=float), (n,))
-            lim = limits.SPEED_MPH
-            bad = ~np.isfinite(sp) | (sp < lim.lo) | (sp > lim.hi)
-            if bad.any():
-                raise validate.InputError(
-                    f"speed_mph = {sp[bad][0]!r} mph (variant {int(np.flatnonzero(bad)[0])}) is "
-                    f"outside the accepted range {lim.text()}"
-                )
-            vin = mph_to_in_s(sp)
+            vin = mph_to_in_s(validate.within_all("speed_mph", sp, limits.SPEED_MPH))
         if velocity_direction_deg is None:
             d = d_old
         else:
             dd = np.broadcast_to(np.asarray(velocity_direction_deg, dtype=float), (n,))
-            if not np.all(np.isfinite(dd)):
-                raise validate.InputError("velocity_direction_deg must be finite (deg)")
-            d = np.radians(dd)
+            d = np.radians(validate.within_all("velocity_direction_deg", dd, _ANY_DEG))
         if yaw_rate_deg_s is not None:
             yr = np.broadcast_to(np.asarray(yaw_rate_deg_s, dtype=float), (n,))
-            lim = limits.YAW_RATE_DEG_S
-            bad = ~np.isfinite(yr) | (yr < lim.lo) | (yr > lim.hi)
-            if bad.any():
-                raise validate.InputError(
-                    f"yaw_rate_deg_s = {yr[bad][0]!r} deg/s is outside the accepted range "
-                    f"{lim.text()}"
-                )
-            s0[:, 5] = np.radians(yr)
+            s0[:, 5] = np.radians(validate.within_all("yaw_rate_deg_s", yr, limits.YAW_RATE_DEG_S))
         s0[:, 3] = vin * np.cos(d)
         s0[:, 4] = vin * np.sin(d)
         out = dict(self.arrays)
@@ -436,16 +423,6 @@ def _prepare_grouped(vehicle: Vehicle | None, variants: list, common: dict) -> B
     return _assemble(len(variants), blocks)
 
 
-def _inside(x: np.ndarray, lim: limits.Range) -> np.ndarray:
-    """Elementwise: ``x`` finite and in ``lim`` (the test of :func:`masslib.validate.within`)."""
-    ok = np.isfinite(x) & (x >= lim.lo) & (x <= lim.hi)
-    if lim.lo_open:
-        ok &= x > lim.lo
-    if lim.hi_open:
-        ok &= x < lim.hi
-    return ok
-
-
 def _base_mu_laws(kw: dict) -> list:
     """For each zone (the start first): the per-wheel C_μ of its laws on the base ``mu``, or None.
 
@@ -489,11 +466,12 @@ def _group_arrays(g: _Group) -> dict:
         raise _Fallback(g.rows[0]) from None
     sp, hd, vd, yr, x, y, mu = V.T
     with np.errstate(all="ignore"):
-        ok = _inside(sp, limits.SPEED_MPH) & np.isfinite(hd) & np.isfinite(vd)
-        ok &= _inside(yr, limits.YAW_RATE_DEG_S)
-        ok &= _inside(x, limits.SCENE_POSITION_FT) & _inside(y, limits.SCENE_POSITION_FT)
+        ok = validate.inside(sp, limits.SPEED_MPH) & np.isfinite(hd) & np.isfinite(vd)
+        ok &= validate.inside(yr, limits.YAW_RATE_DEG_S)
+        ok &= validate.inside(x, limits.SCENE_POSITION_FT)
+        ok &= validate.inside(y, limits.SCENE_POSITION_FT)
         if g.own_mu:
-            ok &= _inside(mu, limits.MU)
+            ok &= validate.inside(mu, limits.MU)
             kmu = _kmu_rows(T, g.kw, mu)
         else:
             kmu = np.repeat(T["kmu"][np.newaxis], m, axis=0)

@@ -456,8 +456,7 @@ def check_values(inputs: Any, name: str, x: np.ndarray) -> None:
     spec = table[name]
     lim = spec.limit
     x = np.asarray(x, dtype=float)
-    bad = ~np.isfinite(x) | ((x <= lim.lo) if lim.lo_open else (x < lim.lo))
-    bad |= (x >= lim.hi) if lim.hi_open else (x > lim.hi)
+    bad = ~validate.inside(x, lim)
     if bad.any():
         k = int(np.count_nonzero(bad))
         sign = (
