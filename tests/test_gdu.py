@@ -1,8 +1,8 @@
 """Graphics Display Unit: framebuffer, lines, modes and key commands.
 
-Layout and mapping follow shared/notes/devices.md §3 (Color Computer 256 × 192
-two-colour memory layout; course-defined 4:3 mapping); key bytes follow
-Tables 5-3/5-4 with 'V' = 56h and CR = 0Dh (errata, devices.md §7).
+Layout and mapping are course-defined (Color Computer 256 × 192 two-colour
+memory layout; a 4:3 mapping); key bytes follow Tables 5-3/5-4 with
+'V' = 56h and CR = 0Dh (course/errata.md, last section).
 """
 
 import io

@@ -41,3 +41,31 @@ def test_committed_notebooks_have_no_outputs():
 def test_every_lesson_is_on_the_readme_lesson_map():
     for nb in sorted((REPO / "course" / "lessons").glob("*.ipynb")):
         assert f"`{nb.name}`" in README, f"{nb.name} missing from the README lesson map"
+
+
+def test_nothing_in_the_product_points_at_the_developers_shared_folder():
+    # users get the repository (or the student bundle), never ../shared/: the errata the
+    # lessons cite live in course/errata.md
+    roots = [
+        REPO / "README.md",
+        REPO / "CONTRIBUTING.md",
+        REPO / "course",
+        REPO / "exercises",
+        REPO / "masslib",
+        REPO / "solutions",
+    ]
+    offenders = []
+    for root in roots:
+        files = [root] if root.is_file() else [p for p in root.rglob("*") if p.is_file()]
+        for p in files:
+            if p.suffix not in (".py", ".md", ".ipynb") or "__pycache__" in p.parts:
+                continue
+            for n, line in enumerate(p.read_text().splitlines(), 1):
+                if (
+                    "shared/notes" in line
+                    or "shared/validation" in line
+                    or "shared/reference" in line
+                ):
+                    offenders.append(f"{p.relative_to(REPO)}:{n}")
+    assert offenders == []
+    assert (REPO / "course" / "errata.md").is_file()

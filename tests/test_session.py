@@ -1,7 +1,7 @@
 """The scripted chapter V broadside session, end to end.
 
 Expected packets are written by hand from Table 5-1 (course-defined layout,
-shared/notes/devices.md §2.1) and the broadside inputs of Tables 5-5 to 5-9;
+see course/errata.md) and the broadside inputs of Tables 5-5 to 5-9;
 the final CRASH screen is checked against Table 5-10.
 """
 

@@ -1,7 +1,7 @@
 """Tablet surface, report formats and controller (chapter V, Table 5-1).
 
 Packet layouts are the course-defined reconstruction of Table 5-1
-(shared/notes/devices.md §2.1); the expected bytes below are written by hand
+(see course/errata.md); the expected bytes below are written by hand
 from that table, not produced by the code under test.
 """
 

@@ -1,7 +1,7 @@
 """MASS O.S.: file library, double confirmation, bad packets, crash safety.
 
 Behaviour from chapter V ("Data File Management") with the course-defined
-details of shared/notes/devices.md §2.5.
+details documented in masslib.workstation.host (see course/errata.md).
 """
 
 import signal

@@ -1,7 +1,7 @@
 """The MASS tire model: a friction circle with speed-dependent friction.
 
 Chapter III of the report, eqs 3-12 … 3-22, with the corrections listed in
-``shared/notes/errata.md``.
+``course/errata.md``.
 
 Sign conventions (used by every function here and by TRAJECT)
 -------------------------------------------------------------

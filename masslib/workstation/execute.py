@@ -14,7 +14,7 @@ Course-defined choices, stated where trainees meet them:
   :class:`masslib.physics.trajectory.Zone` per boundary line, carrying the zone-2
   values of the types that share that line;
 * yaw inertia is not a Table 5-1 input: it is estimated as a uniform box,
-  I = m(L² + W²)/12 (see shared/notes/errata.md), and the CRASH screen says so;
+  I = m(L² + W²)/12 (see course/errata.md), and the CRASH screen says so;
 * CRASH takes its separation conditions from the post-crash area
   (initial speed, velocity direction, yaw rate) and the impact directions
   from the initial headings, wrapped to 0..360 deg.

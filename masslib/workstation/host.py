@@ -8,7 +8,7 @@ drive the workstation from Python and get exactly the behaviour of the
 tablet.
 
 Rules (report, chapter V, with course-defined details from
-shared/notes/devices.md §2.5):
+course/errata.md, last section):
 
 * nothing reaches the disk until **save**; the edit buffer is separate;
 * saving over an existing file and deleting need the **same command twice

@@ -9,7 +9,7 @@ freeze, resume and terminate (Tables 5-3 and 5-4).  CRASH output is
 alphanumeric only and appears all at once.
 
 The key bytes follow Tables 5-3/5-4 with two printing slips corrected
-(shared/notes/devices.md §7): "V" is 56h (printed 57h) and CR is 0Dh.
+(course/errata.md, last section): "V" is 56h (printed 57h) and CR is 0Dh.
 Everything the report leaves open is **course-defined** and labelled so:
 the 4:3 screen mapping, the paging layout, the message texts, and how the
 host hands data over (here: Python objects from a :class:`DisplaySource`).
