@@ -28,12 +28,19 @@ def _fmt(x):
     return f"{x:g}" if isinstance(x, float) else str(x)
 
 
+_BIG = 1e308  # a plain int beyond this takes the slow path (float() could overflow)
+
+
 def _unit(unit):
     return f" {unit}" if unit else ""
 
 
 def finite(name: str, value: Any, unit: str = "") -> float:
     """Return ``value`` as a float, or raise if it is not a finite number."""
+    if isinstance(value, (float, int)):  # the common case, without building error texts
+        x = float(value) if -_BIG < value < _BIG else math.inf
+        if math.isfinite(x):
+            return x
     try:
         x = float(value)
     except (TypeError, ValueError):
@@ -122,8 +129,27 @@ def per_wheel(
     )
 
 
+def _inside_one(x: float, limit: Range) -> bool:
+    """The range test for one finite float (the scalar form of :func:`inside`)."""
+    if x < limit.lo or (limit.lo_open and x == limit.lo):
+        return False
+    return not (x > limit.hi or (limit.hi_open and x == limit.hi))
+
+
+def _plain(value: Any) -> float | None:
+    """``value`` as a float when it is a plain finite number, else None (the slow path)."""
+    if isinstance(value, (float, int)) and -_BIG < value < _BIG:
+        x = float(value)
+        if math.isfinite(x):
+            return x
+    return None
+
+
 def within(name: str, value: Any, limit: Range) -> float:
     """Check ``value`` against a :class:`masslib.limits.Range`; return it as a float."""
+    x = _plain(value)
+    if x is not None and _inside_one(x, limit):
+        return x
     return in_range(
         name, value, limit.unit, limit.lo, limit.hi, lo_open=limit.lo_open, hi_open=limit.hi_open
     )
@@ -131,6 +157,11 @@ def within(name: str, value: Any, limit: Range) -> float:
 
 def per_wheel_within(name: str, value: Any, limit: Range) -> tuple[float, ...]:
     """:func:`per_wheel` against a :class:`masslib.limits.Range`."""
+    vals = [value] * 4 if isinstance(value, (float, int)) else value
+    if isinstance(vals, (tuple, list)) and len(vals) == 4:
+        xs = [_plain(v) for v in vals]
+        if all(x is not None and _inside_one(x, limit) for x in xs):
+            return tuple(xs)  # type: ignore[arg-type]
     return per_wheel(
         name, value, limit.unit, limit.lo, limit.hi, lo_open=limit.lo_open, hi_open=limit.hi_open
     )

@@ -130,58 +130,6 @@ class Trajectory:
         )
 
 
-def _ok(x: float, lim: limits.Range) -> bool:
-    """True when the finite float ``x`` lies in ``lim`` (the fast path of the checks)."""
-    if not math.isfinite(x):
-        return False
-    if x < lim.lo or (lim.lo_open and x == lim.lo):
-        return False
-    return not (x > lim.hi or (lim.hi_open and x == lim.hi))
-
-
-def _within(name: str, value, lim: limits.Range) -> float:
-    """:func:`masslib.validate.within` with a fast path for a plain number inside ``lim``."""
-    if isinstance(value, (float, int)):
-        x = float(value)
-        if _ok(x, lim):
-            return x
-    return validate.within(name, value, lim)
-
-
-def _finite(name: str, value, unit: str) -> float:
-    """:func:`masslib.validate.finite` with a fast path for a plain finite number."""
-    if isinstance(value, (float, int)):
-        x = float(value)
-        if math.isfinite(x):
-            return x
-    return validate.finite(name, value, unit)
-
-
-def _per_wheel(name: str, value, lim: limits.Range) -> tuple:
-    """:func:`masslib.validate.per_wheel_within`, with a fast path for plain numbers.
-
-    A plain number or a 4-sequence of plain numbers inside ``lim`` is
-    accepted without building error texts; anything else goes through
-    :mod:`masslib.validate`, which raises with the usual message.
-    """
-    if isinstance(value, (float, int)):
-        x = float(value)
-        if _ok(x, lim):
-            return (x, x, x, x)
-    elif isinstance(value, (tuple, list)) and len(value) == 4:
-        a, b, c, d = value
-        if (
-            isinstance(a, (float, int))
-            and isinstance(b, (float, int))
-            and isinstance(c, (float, int))
-            and isinstance(d, (float, int))
-        ):
-            vals = (float(a), float(b), float(c), float(d))
-            if _ok(vals[0], lim) and _ok(vals[1], lim) and _ok(vals[2], lim) and _ok(vals[3], lim):
-                return vals
-    return validate.per_wheel_within(name, value, lim)
-
-
 def _linear_knots_in_s(mu: float, c_mu: float) -> tuple:
     """Knots (in/s, μ) of eq 3-12's linear law, as :meth:`FrictionCurve.linear` tabulates it."""
     speeds, mus = linear_law_knots_mph(mu, c_mu)
@@ -191,8 +139,8 @@ def _linear_knots_in_s(mu: float, c_mu: float) -> tuple:
 def _friction_tables(mu, c_mu, name):
     """Per-wheel friction laws → list of 4 (speeds in/s, μ) knot sequences."""
     if isinstance(mu, FrictionCurve):
-        cm = validate.per_wheel(
-            f"{name}c_mu", c_mu if c_mu is not None else 0.0, "s/in", -0.01, 0.0
+        cm = validate.per_wheel_within(
+            f"{name}c_mu", c_mu if c_mu is not None else 0.0, limits.C_MU_S_PER_IN
         )
         if any(c != 0.0 for c in cm):
             raise validate.InputError(
@@ -209,8 +157,10 @@ def _friction_tables(mu, c_mu, name):
             else FrictionCurve.linear(m, c_mu or 0.0).knots_in_s()
             for m in mu
         ]
-    mus = _per_wheel(f"{name}mu", mu, limits.MU)
-    cms = _per_wheel(f"{name}c_mu", 0.0 if c_mu is None else c_mu, limits.C_MU_S_PER_IN)
+    mus = validate.per_wheel_within(f"{name}mu", mu, limits.MU)
+    cms = validate.per_wheel_within(
+        f"{name}c_mu", 0.0 if c_mu is None else c_mu, limits.C_MU_S_PER_IN
+    )
     if mus[1:] == mus[:-1] and cms[1:] == cms[:-1]:
         return [_linear_knots_in_s(mus[0], cms[0])] * 4
     return [_linear_knots_in_s(m, c) for m, c in zip(mus, cms)]
@@ -219,7 +169,7 @@ def _friction_tables(mu, c_mu, name):
 def _boundary(tag: str, boundary_ft, x0_in: float, y0_in: float) -> tuple:
     """A zone's boundary line in inches and the side of it that is *not* the start's."""
     (x1, y1), (x2, y2) = boundary_ft
-    p = [ft_to_in(_finite(f"{tag}boundary_ft", q, "ft")) for q in (x1, y1, x2, y2)]
+    p = [ft_to_in(validate.finite(f"{tag}boundary_ft", q, "ft")) for q in (x1, y1, x2, y2)]
     if math.hypot(p[2] - p[0], p[3] - p[1]) < 1e-6:
         raise validate.InputError(
             f"{tag}boundary_ft: the two points coincide; give two "
@@ -248,12 +198,18 @@ def _zone_arrays(vehicle, base, zones, x0_in, y0_in):
             lines.append(line)
             sides.append(side)
         sd = z["steer_deg"] if k == 0 else z.steer_deg
-        st = prev[0] if sd is None else _per_wheel(f"{tag}steer_deg", sd, limits.STEER_DEG)
+        st = (
+            prev[0]
+            if sd is None
+            else validate.per_wheel_within(f"{tag}steer_deg", sd, limits.STEER_DEG)
+        )
         td = z["tractive_effort_pct"] if k == 0 else z.tractive_effort_pct
         tr = (
             prev[1]
             if td is None
-            else _per_wheel(f"{tag}tractive_effort_pct", td, limits.TRACTIVE_EFFORT_PCT)
+            else validate.per_wheel_within(
+                f"{tag}tractive_effort_pct", td, limits.TRACTIVE_EFFORT_PCT
+            )
         )
         zm = z["mu"] if k == 0 else z.mu
         zc = z["c_mu"] if k == 0 else z.c_mu
@@ -377,16 +333,16 @@ def prepare(
         raise validate.InputError(
             f"vehicle must be a masslib.physics.vehicle.Vehicle, got {type(vehicle).__name__}"
         )
-    v0 = _within("speed_mph", speed_mph, limits.SPEED_MPH)
-    hd = _finite("heading_deg", heading_deg, "deg")
+    v0 = validate.within("speed_mph", speed_mph, limits.SPEED_MPH)
+    hd = validate.finite("heading_deg", heading_deg, "deg")
     vd = (
         hd
         if velocity_direction_deg is None
-        else _finite("velocity_direction_deg", velocity_direction_deg, "deg")
+        else validate.finite("velocity_direction_deg", velocity_direction_deg, "deg")
     )
-    yr = _within("yaw_rate_deg_s", yaw_rate_deg_s, limits.YAW_RATE_DEG_S)
-    x0 = ft_to_in(_within("x_ft", x_ft, limits.SCENE_POSITION_FT))
-    y0 = ft_to_in(_within("y_ft", y_ft, limits.SCENE_POSITION_FT))
+    yr = validate.within("yaw_rate_deg_s", yaw_rate_deg_s, limits.YAW_RATE_DEG_S)
+    x0 = ft_to_in(validate.within("x_ft", x_ft, limits.SCENE_POSITION_FT))
+    y0 = ft_to_in(validate.within("y_ft", y_ft, limits.SCENE_POSITION_FT))
     zones = list(zones or [])
     for k, z in enumerate(zones):
         if not isinstance(z, Zone):
@@ -406,7 +362,7 @@ def prepare(
         t_end = MAX_SLIDE_TIME_S
         motion_s = _motion_s(vin, max(kmu.ravel().tolist()))
     else:
-        t_end = _within("t_end_s", t_end_s, limits.T_END_S)
+        t_end = validate.within("t_end_s", t_end_s, limits.T_END_S)
         motion_s = t_end
     dt = _step(dt_s, motion_s, t_end)
     vrad = vd * RAD_PER_DEG

@@ -433,12 +433,12 @@ def _base_mu_laws(kw: dict) -> list:
     """
     c_mu = kw.get("c_mu", _DEFAULTS["c_mu"])
     lim = limits.C_MU_S_PER_IN
-    laws: list = [trajectory._per_wheel("c_mu", 0.0 if c_mu is None else c_mu, lim)]
+    laws: list = [validate.per_wheel_within("c_mu", 0.0 if c_mu is None else c_mu, lim)]
     for z in kw.get("zones") or ():
         if z.mu is None and z.c_mu is None:
             laws.append(laws[-1])
         elif z.mu is None:
-            laws.append(trajectory._per_wheel("c_mu", z.c_mu, lim))
+            laws.append(validate.per_wheel_within("c_mu", z.c_mu, lim))
         else:
             laws.append(None)
     return laws
