@@ -191,42 +191,17 @@ def stack(arg_sets: Iterable[dict]) -> BatchInputs:
     arg_sets = list(arg_sets)
     if not arg_sets:
         raise validate.InputError("a batch needs at least one variant (got 0)")
-    n = len(arg_sets)
-    zmax = max(a["steer"].shape[0] for a in arg_sets)
-    kmax = max(a["kv"].shape[2] for a in arg_sets)
-    out = {
-        "s0": np.array([a["s0"] for a in arg_sets], dtype=float),
-        "mass": np.array([a["mass"] for a in arg_sets], dtype=float),
-        "inertia": np.array([a["inertia"] for a in arg_sets], dtype=float),
-        "px": np.array([a["px"] for a in arg_sets], dtype=float),
-        "py": np.array([a["py"] for a in arg_sets], dtype=float),
-        "loads": np.array([a["loads"] for a in arg_sets], dtype=float),
-        "c_rad": np.array([a["c_rad"] for a in arg_sets], dtype=float),
-        "steer": np.zeros((n, zmax, 4)),
-        "te": np.zeros((n, zmax, 4)),
-        "kv": np.zeros((n, zmax, 4, kmax)),
-        "kmu": np.zeros((n, zmax, 4, kmax)),
-        "nk": np.ones((n, zmax, 4), dtype=np.int64),
-        "zlines": np.zeros((n, zmax, 4)),
-        "zside": np.zeros((n, zmax)),
-        "nz": np.array([a["steer"].shape[0] for a in arg_sets], dtype=np.int64),
-        "dt": np.array([a["dt"] for a in arg_sets], dtype=float),
-        "t_end": np.array([a["t_end"] for a in arg_sets], dtype=float),
-        "to_rest": np.array([a["to_rest"] for a in arg_sets], dtype=np.bool_),
-        "max_steps": np.array([a["max_steps"] for a in arg_sets], dtype=np.int64),
-    }
-    # the zone tables, one group of equal zone and knot counts at a time
+    # one block per group of equal zone and knot counts; _assemble pads them
     groups: dict = {}
     for j, a in enumerate(arg_sets):
         groups.setdefault((a["steer"].shape[0], a["kv"].shape[2]), []).append(j)
-    for (z, k), idx in groups.items():
-        rows = np.array(idx)
+    blocks = []
+    for idx in groups.values():
         sel = [arg_sets[j] for j in idx]
-        for key in ("steer", "te", "nk", "zlines", "zside"):
-            out[key][rows, :z] = np.stack([a[key] for a in sel])
-        for key in ("kv", "kmu"):
-            out[key][rows, :z, :, :k] = np.stack([a[key] for a in sel])
-    return BatchInputs(out)
+        block = {key: np.array([a[key] for a in sel]) for key in _STACK_KEYS if key != "nz"}
+        block["nz"] = np.array([a["steer"].shape[0] for a in sel], dtype=np.int64)
+        blocks.append((np.array(idx), block))
+    return _assemble(len(arg_sets), blocks)
 
 
 def prepare_batch(
