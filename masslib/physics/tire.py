@@ -166,9 +166,27 @@ def linear_law_knots_mph(mu: float | np.ndarray, c_mu_s_per_in: float) -> tuple[
     """
     if c_mu_s_per_in == 0.0:
         return (0.0,), (mu,)
-    v_zero_mph = min(in_s_to_mph(-1.0 / c_mu_s_per_in), limits.SPEED_MPH.hi)
-    end = _clamp_at_zero(mu * (1.0 + c_mu_s_per_in * mph_to_in_s(v_zero_mph)))
+    v_zero_mph, end = linear_law_end(mu, c_mu_s_per_in)
     return (0.0, v_zero_mph), (mu, end)
+
+
+def linear_law_end(mu, c_mu_s_per_in):
+    """End knot ``(speed_mph, μ)`` of eq 3-12's linear law, elementwise for arrays.
+
+    The speed where μ(1 + C_μ|V|) reaches zero, capped at the top of
+    ``limits.SPEED_MPH`` (the cap itself for C_μ = 0, a flat law), and the
+    law's value there, clamped at zero against rounding.  ``mu`` and
+    ``c_mu_s_per_in`` may both be arrays (the Monte Carlo study draws C_μ
+    per sample); the inputs are not checked here.
+    """
+    c = c_mu_s_per_in
+    top = limits.SPEED_MPH.hi
+    if isinstance(c, np.ndarray):
+        neg = c < 0.0
+        v = np.where(neg, np.minimum(in_s_to_mph(-1.0 / np.where(neg, c, -1.0)), top), top)
+    else:
+        v = min(in_s_to_mph(-1.0 / c), top) if c < 0.0 else top
+    return v, _clamp_at_zero(mu * (1.0 + c * mph_to_in_s(v)))
 
 
 def _clamp_at_zero(x):

@@ -88,10 +88,10 @@ import numpy as np
 
 from masslib import limits, validate
 from masslib.physics import impact, trajectory
-from masslib.physics.tire import FrictionCurve
+from masslib.physics.tire import FrictionCurve, linear_law_end
 from masslib.studies import batch
 from masslib.studies.fit import RestMeasurement, SeparationState, arms_through_point
-from masslib.units import RAD_PER_DEG, in_s_to_mph, mass_to_weight, mph_to_in_s, weight_to_mass
+from masslib.units import RAD_PER_DEG, mass_to_weight, mph_to_in_s, weight_to_mass
 
 
 @dataclass(frozen=True)
@@ -632,22 +632,14 @@ def _step(name: str, nominal: float) -> float:
 
 
 def _linear_friction_knots(mu: np.ndarray, c_mu: np.ndarray) -> tuple:
-    """Knots (speed in/s, μ) of eq 3-12's law μ(1 + C_μ|V|) for arrays of μ and C_μ.
+    """Two knots (speed in/s, μ) per sample of eq 3-12's law for arrays of μ and C_μ.
 
-    The table :meth:`masslib.physics.tire.FrictionCurve.linear` builds, as two
-    knots for every sample (tests/test_uncertainty.py compares them): μ at
-    0, falling linearly to the speed where it reaches zero, capped at the
-    top of :data:`masslib.limits.SPEED_MPH`.  A zero C_μ gives a flat table.
+    :func:`masslib.physics.tire.linear_law_end` gives the end knot (the
+    table of :meth:`~masslib.physics.tire.FrictionCurve.linear`; a zero C_μ
+    gives a flat table ending at the speed cap).
     """
-    c = np.asarray(c_mu, dtype=float)
-    neg = c < 0.0
-    v_zero_mph = np.where(
-        neg,
-        np.minimum(in_s_to_mph(-1.0 / np.where(neg, c, -1.0)), limits.SPEED_MPH.hi),
-        limits.SPEED_MPH.hi,
-    )
-    v_zero = mph_to_in_s(v_zero_mph)
-    return v_zero, mu * (1.0 + c * v_zero)
+    v_zero_mph, mu_end = linear_law_end(mu, np.asarray(c_mu, dtype=float))
+    return mph_to_in_s(v_zero_mph), mu_end
 
 
 def _batch_inputs(chain: Chain, j: int, values: Mapping, sep: np.ndarray) -> batch.BatchInputs:
