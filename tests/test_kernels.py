@@ -278,3 +278,23 @@ def test_one_compiled_specialisation_per_kernel():
     assert len(_kernels.integrate.overloads) == 1
     assert len(_kernels.run_batch.overloads) == 1
     assert len(_kernels.rhs.overloads) <= 1  # (0 when loaded from numba's cache)
+
+
+def test_the_single_run_packer_equals_the_batch_packer():
+    # pack_model (lists, ~7 us) is kept beside pack_models (numpy, ~14 us) for the
+    # single run's speed; the two must lay out the same bits
+    from masslib.cases import broadside
+    from masslib.physics import _kernels, trajectory
+
+    case = broadside()
+    for i in (0, 1):
+        x, y = case.scene.separation_ft[i]
+        a = trajectory.prepare(
+            case.vehicles[i], speed_mph=case.post_speed_mph[i],
+            heading_deg=case.scene.heading_deg[i], x_ft=x, y_ft=y,
+            steer_deg=case.steer_deg[i], tractive_effort_pct=case.tractive_effort_pct[i],
+            mu=case.mu_asphalt, c_mu=case.c_mu, zones=case.zones(i),
+        )  # fmt: skip
+        one = _kernels.pack_model(a)
+        many = _kernels.pack_models(*[np.asarray(a[k])[None] for k in _kernels.MODEL_KEYS])
+        assert one.tobytes() == many[0].tobytes()
